@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "handy/control/handy_controller.h"
-#include "handy/sim/rk4.h"
+#include "handy/sim/plant_step.h"
 #include "handy/sim/simulator.h"
 #include "testing/fixtures.h"
 
@@ -63,9 +63,8 @@ void BM_PlantRk4Step(benchmark::State& state) {
   Vector6 tau;
   tau << 1.2, 0.0, 6.0, 0.1, 0.0, 0.05;
   const Vector3 vc = Vector3::Zero();
-  const auto f = [&](double, const Vector12& s) { return model->StateDerivative(s, tau, vc); };
   for (auto _ : state) {
-    Vector12 y = Rk4Step(f, 0.0, x, 0.01);
+    Vector12 y = PlantRk4Step(*model, x, tau, vc, 0.01);  // the simulator's step, trig included
     benchmark::DoNotOptimize(y);
   }
 }

@@ -59,7 +59,7 @@ Vector6 FeedbackLinearizingWrench(const VehicleModel& model, const EulerTrig& c,
 }
 
 void HandyController::Step(const ControlInput& in, double dt, ControlOutput* out) noexcept {
-  const EulerTrig c(in.eta.tail<3>());  // shared by the guidance and the inner loop
+  const EulerTrig c = in.Trig();  // shared by the guidance and the inner loop
   GuidanceOutput g;
   guidance_.Evaluate(in.ref, in.eta, c, in.nu, chi_, &g);
   out->nu_c = g.nu_c;

@@ -64,7 +64,7 @@ void LosController::Step(const ControlInput& in, double dt, ControlOutput* out) 
   const LosParams& P = params_;
   guidance_.Evaluate(in.ref, in.eta, in.nu, gstate_, &last_);
   const LosGuidanceOutput& g = last_;
-  const EulerTrig c(in.eta.tail<3>());
+  const EulerTrig c = in.Trig();
   const Matrix3 R = RotationBodyToNed(c);
   const Vector3& E = P.tracking_point;
   const Vector3 w = in.nu.tail<3>();

@@ -74,7 +74,7 @@ void SlidingModeController::Surfaces(const ControlInput& in, const Eigen::Vector
                                      SmcSurfaces* out) const noexcept {
   const SmcParams& P = params_;
   const Vector3& E = P.tracking_point;
-  const EulerTrig c(in.eta.tail<3>());
+  const EulerTrig c = in.Trig();
   const Matrix3 R = RotationBodyToNed(c);
   const Matrix3 T = EulerRateMatrix(c);
   const Vector3 v1 = in.nu.head<3>(), w = in.nu.tail<3>();

@@ -128,6 +128,8 @@ VehicleModel::VehicleModel(VehicleParams params) : params_(std::move(params)) {
   M_ = M_RB_ + M_A_;
   M_inv_ = M_.inverse();
   B_ = ConfigurationMatrix(params_.thrusters);
+  net_weight_ = params_.weight - params_.buoyancy;
+  restoring_moment_ = params_.weight * params_.r_G - params_.buoyancy * params_.r_B;
 }
 
 Vector6 VehicleModel::CoriolisAddedMass(const Vector6& nu) const noexcept {
@@ -138,31 +140,6 @@ Vector6 VehicleModel::CoriolisAddedMass(const Vector6& nu) const noexcept {
     f.tail<3>() -= nu.head<3>().cross(ab.head<3>());
   }
   return f;
-}
-
-Vector6 VehicleModel::Coriolis(const Vector6& nu) const noexcept {
-  if (params_.munk_moment) return CoriolisForce(M_, nu);  // C is linear in M
-  return CoriolisRigidBody(nu) + CoriolisAddedMass(nu);
-}
-
-Vector6 VehicleModel::Damping(const Vector6& nu) const noexcept {
-  return -(params_.linear_damping.array() * nu.array() +
-           params_.quadratic_damping.array() * nu.array() * nu.array().abs())
-              .matrix();
-}
-
-Vector6 VehicleModel::Restoring(const EulerTrig& c) const noexcept {
-  // Fossen (2021) eq. (4.6).
-  const double W = params_.weight, B = params_.buoyancy;
-  const Vector3 m = W * params_.r_G - B * params_.r_B;  // first moments [N m]
-  Vector6 g;
-  g << (W - B) * c.sth,                                      //
-      -(W - B) * c.cth * c.sphi,                             //
-      -(W - B) * c.cth * c.cphi,                             //
-      -m.y() * c.cth * c.cphi + m.z() * c.cth * c.sphi,      //
-      m.z() * c.sth + m.x() * c.cth * c.cphi,                //
-      -m.x() * c.cth * c.sphi - m.y() * c.sth;
-  return g;
 }
 
 Vector6 VehicleModel::Acceleration(const Vector6& eta, const Vector6& nu, const Vector6& tau,

@@ -6,7 +6,7 @@
 #include "handy/common/angles.h"
 #include "handy/common/error.h"
 #include "handy/guidance/kinematic_guidance.h"
-#include "handy/sim/rk4.h"
+#include "handy/sim/plant_step.h"
 
 namespace handy {
 namespace {
@@ -88,7 +88,8 @@ SimulationStatus Simulator::Step(Sample* s) noexcept {
   s->eta = in.eta;
   s->nu = in.nu;
   s->ref = in.ref;
-  const EulerTrig c(in.eta.tail<3>());  // shared by the logged error and RK4's first stage
+  const EulerTrig c(in.eta.tail<3>());  // shared by the controller, the logged error and RK4
+  in.trig = &c;
   s->error = TrackingError(in.ref, in.eta, c, config_.tracking_point);
   controller_.Step(in, config_.dt, &s->control);
   for (Eigen::Index i = 0; i < s->control.u.size(); ++i) {
@@ -100,10 +101,8 @@ SimulationStatus Simulator::Step(Sample* s) noexcept {
       return SimulationStatus::kNonFinite;
     }
   }
-  const Vector6 tau = s->control.tau;  // zero-order hold over the step
-  const Vector3 vc = config_.current_ned;
-  const auto f = [&](double, const Vector12& x) { return model_.StateDerivative(x, tau, vc); };
-  x_ = Rk4Step(f, t_, x_, config_.dt, model_.StateDerivative(x_, c, tau, vc));
+  // The plant over [t_k, t_k + dt] by RK4 with the control held (zero-order hold).
+  x_ = PlantRk4Step(model_, x_, c, s->control.tau, config_.current_ned, config_.dt);
   ++k_;
   t_ = static_cast<double>(k_) * config_.dt;
   const SimulationStatus st = Check(t_);

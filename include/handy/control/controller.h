@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "handy/common/types.h"
+#include "handy/kinematics/kinematics.h"
 #include "handy/trajectory/trajectory.h"
 
 namespace handy {
@@ -18,6 +19,11 @@ struct ControlInput {
   Vector6 eta = Vector6::Zero();  ///< sampled pose of the body origin (NED, ZYX Euler)
   Vector6 nu = Vector6::Zero();   ///< sampled body velocity (w.r.t. the earth)
   Reference ref;                  ///< eta_d(t) and its derivatives
+  /// Optional: the sines and cosines of eta's Euler angles, when the caller has them already
+  /// (the simulator does; they must be those of `eta`). Null: the controller computes them.
+  const EulerTrig* trig = nullptr;
+
+  EulerTrig Trig() const noexcept { return trig ? *trig : EulerTrig(eta.tail<3>()); }
 };
 
 struct ControlOutput {

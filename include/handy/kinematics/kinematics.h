@@ -35,7 +35,36 @@ struct EulerTrig {
         sth(std::sin(eta2.y())),
         cpsi(std::cos(eta2.z())),
         spsi(std::sin(eta2.z())) {}
+  constexpr EulerTrig(double cphi_, double sphi_, double cth_, double sth_, double cpsi_,
+                      double spsi_) noexcept
+      : cphi(cphi_), sphi(sphi_), cth(cth_), sth(sth_), cpsi(cpsi_), spsi(spsi_) {}
 };
+
+/// The trig of eta2 + d from the trig c of eta2, by the angle-addition formulas with sin d and
+/// cos d from their Taylor series: an RK4 stage moves the angles by d = h k (a few mrad), so
+/// this replaces three sincos calls per stage. Beyond |d| = 0.05 rad it computes directly.
+/// Truncation error below 6e-18 (the first omitted terms, d^9/9! and d^10/10!, at d = 0.05).
+inline EulerTrig ShiftedEulerTrig(const EulerTrig& c, const Vector3& eta2, const Vector3& d) noexcept {
+  if (!(std::abs(d.x()) <= 0.05 && std::abs(d.y()) <= 0.05 && std::abs(d.z()) <= 0.05)) {
+    return EulerTrig(Vector3(eta2 + d));  // large steps, and NaN
+  }
+  // Coefficients 1/n! with their signs, Horner form in x^2 (multiplying: a division by a
+  // constant is not turned into a product without fast-math).
+  constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0;
+  constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0;
+  const auto sin_cos = [&](double x, double* sx, double* cx) {
+    const double x2 = x * x;
+    *sx = x + x * x2 * (s3 + x2 * (s5 + x2 * s7));
+    *cx = 1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)));
+  };
+  double sa, ca, sb, cb, sc, cc;
+  sin_cos(d.x(), &sa, &ca);
+  sin_cos(d.y(), &sb, &cb);
+  sin_cos(d.z(), &sc, &cc);
+  return EulerTrig(c.cphi * ca - c.sphi * sa, c.sphi * ca + c.cphi * sa,  //
+                   c.cth * cb - c.sth * sb, c.sth * cb + c.cth * sb,      //
+                   c.cpsi * cc - c.spsi * sc, c.spsi * cc + c.cpsi * sc);
+}
 
 /// J1 = Rz(psi) Ry(theta) Rx(phi), body to NED (paper eq. 2b in Fossen's ZYX form).
 inline Matrix3 RotationBodyToNed(const EulerTrig& c) noexcept {
@@ -51,11 +80,12 @@ inline Matrix3 RotationBodyToNed(const EulerTrig& c) noexcept {
 /// J2, Euler-angle rates from body rates, eta2_dot = J2 nu2 (paper eq. 2c). Singular at
 /// theta = ±pi/2; callers check cos(theta) (the simulator stops there with a message).
 inline Matrix3 EulerRateMatrix(const EulerTrig& c) noexcept {
-  const double tth = c.sth / c.cth;
+  const double sec = 1.0 / c.cth;  // one division, not three (the plant calls this 4 x a step)
+  const double tth = c.sth * sec;
   Matrix3 T;
   T << 1.0, c.sphi * tth, c.cphi * tth,  //
       0.0, c.cphi, -c.sphi,              //
-      0.0, c.sphi / c.cth, c.cphi / c.cth;
+      0.0, c.sphi * sec, c.cphi * sec;
   return T;
 }
 

@@ -73,14 +73,32 @@ class VehicleModel {
   int num_thrusters() const noexcept { return static_cast<int>(B_.cols()); }
 
   /// C(nu) nu = C_RB(nu) nu + C_A(nu) nu (paper eq. 7; Munk moment per params).
-  Vector6 Coriolis(const Vector6& nu) const noexcept;
+  Vector6 Coriolis(const Vector6& nu) const noexcept {
+    if (params_.munk_moment) return CoriolisForce(M_, nu);  // C is linear in M
+    return CoriolisRigidBody(nu) + CoriolisAddedMass(nu);
+  }
   /// C_RB(nu) nu and C_A(nu) nu separately (the current enters only the added-mass part).
   Vector6 CoriolisRigidBody(const Vector6& nu) const noexcept { return CoriolisForce(M_RB_, nu); }
   Vector6 CoriolisAddedMass(const Vector6& nu) const noexcept;
   /// D(nu) nu = -diag(linear) nu - diag(quadratic) nu|nu| (Table 1's quadratic terms).
-  Vector6 Damping(const Vector6& nu) const noexcept;
+  Vector6 Damping(const Vector6& nu) const noexcept {
+    return -(params_.linear_damping.array() * nu.array() +
+             params_.quadratic_damping.array() * nu.array() * nu.array().abs())
+                .matrix();
+  }
   /// g(eta), restoring forces and moments of weight and buoyancy (Fossen 2021, eq. 4.6).
-  Vector6 Restoring(const EulerTrig& c) const noexcept;
+  Vector6 Restoring(const EulerTrig& c) const noexcept {
+    const double n = net_weight_;           // W - B [N]
+    const Vector3& m = restoring_moment_;  // W r_G - B r_B [N m]
+    Vector6 g;
+    g << n * c.sth,                                       //
+        -n * c.cth * c.sphi,                              //
+        -n * c.cth * c.cphi,                              //
+        -m.y() * c.cth * c.cphi + m.z() * c.cth * c.sphi,  //
+        m.z() * c.sth + m.x() * c.cth * c.cphi,            //
+        -m.x() * c.cth * c.sphi - m.y() * c.sth;
+    return g;
+  }
   Vector6 Restoring(const Vector6& eta) const noexcept { return Restoring(EulerTrig(eta.tail<3>())); }
 
   /// nu_dot from paper eq. (7) with the current v_c (NED, constant, irrotational):
@@ -107,6 +125,8 @@ class VehicleModel {
   Matrix6 M_RB_ = Matrix6::Zero(), M_A_ = Matrix6::Zero(), M_ = Matrix6::Zero(),
           M_inv_ = Matrix6::Zero();
   ConfigMatrix B_;
+  double net_weight_ = 0.0;                       // W - B, for g(eta)
+  Vector3 restoring_moment_ = Vector3::Zero();    // W r_G - B r_B, for g(eta)
 };
 
 }  // namespace handy

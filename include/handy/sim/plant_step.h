@@ -1,0 +1,22 @@
+// One RK4 step of the plant x = [eta; nu] with the wrench held over the step (zero-order hold,
+// implementation-notes section 4): the step the Simulator takes, usable on its own by a user's
+// real-time loop or a hardware-in-the-loop plant. noexcept, no allocation.
+#pragma once
+
+#include "handy/kinematics/kinematics.h"
+#include "handy/model/vehicle_model.h"
+
+namespace handy {
+
+/// x(t + h) by the classic RK4 (Fossen 2021, appendix B) for x_dot = model.StateDerivative(x,
+/// tau, current). Equal to Rk4Step (sim/rk4.h) on that function up to rounding (tested), but
+/// the stages' Euler-angle trig comes from `c` by angle addition (ShiftedEulerTrig), not
+/// from three sincos calls per stage.
+Vector12 PlantRk4Step(const VehicleModel& model, const Vector12& x, const EulerTrig& c,
+                      const Vector6& tau, const Vector3& current_ned, double h) noexcept;
+inline Vector12 PlantRk4Step(const VehicleModel& model, const Vector12& x, const Vector6& tau,
+                             const Vector3& current_ned, double h) noexcept {
+  return PlantRk4Step(model, x, EulerTrig(x.segment<3>(3)), tau, current_ned, h);
+}
+
+}  // namespace handy
