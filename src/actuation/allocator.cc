@@ -3,7 +3,7 @@
 namespace handy {
 
 ThrustAllocator::ThrustAllocator(const std::vector<Thruster>& thrusters)
-    : B_(ConfigurationMatrix(thrusters)), B_pinv_(PseudoInverse(B_)) {
+    : B_(ConfigurationMatrix(thrusters)), B_pinv_(PseudoInverse(B_)), B_pinv_T_(B_pinv_.transpose()) {
   const auto n = static_cast<Eigen::Index>(thrusters.size());
   min_.resize(n);
   max_.resize(n);
@@ -15,9 +15,10 @@ ThrustAllocator::ThrustAllocator(const std::vector<Thruster>& thrusters)
 }
 
 bool ThrustAllocator::Allocate(const Vector6& tau, ThrustVector* u) const noexcept {
-  *u = B_pinv_ * tau;  // paper eq. (11)
-  if (!has_limits_) return false;
   const Eigen::Index n = B_.cols();
+  u->resize(n);  // within the fixed capacity: no allocation
+  for (Eigen::Index k = 0; k < n; ++k) (*u)(k) = B_pinv_T_.col(k).dot(tau);  // paper eq. (11)
+  if (!has_limits_) return false;
   bool any_saturated = false;
   // Saturated thrusters are held at their limit; the rest share what they cannot give.
   Eigen::Matrix<bool, Eigen::Dynamic, 1, 0, kMaxThrusters, 1> fixed(n);

@@ -66,7 +66,7 @@ void HandyController::Step(const ControlInput& in, double dt, ControlOutput* out
   out->nu_c_dot = g.nu_c_dot;
   out->tau_c = FeedbackLinearizingWrench(*model_, c, in.nu, g.nu_c, g.nu_c_dot, params_.K);
   out->saturated = allocator_.Allocate(out->tau_c, &out->u);
-  out->tau = allocator_.B() * out->u;
+  out->tau = allocator_.Wrench(out->u);
   if (!out->saturated) chi_ += dt * g.e;  // forward Euler, frozen while saturated
 }
 

@@ -92,7 +92,7 @@ void LosController::Step(const ControlInput& in, double dt, ControlOutput* out) 
   out->tau_c.setZero();
   for (int i = 0; i < 4; ++i) out->tau_c(kBaselineActuated[i]) = tau_a(i);
   out->saturated = allocator_.Allocate(out->tau_c, &out->u);
-  out->tau = allocator_.B() * out->u;
+  out->tau = allocator_.Wrench(out->u);
   out->nu_c.setZero();
   out->nu_c(0) = u_d;
   out->nu_c(2) = w_d;

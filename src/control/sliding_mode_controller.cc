@@ -157,7 +157,7 @@ void SlidingModeController::Step(const ControlInput& in, double dt, ControlOutpu
   out->tau_c.setZero();
   for (int i = 0; i < 4; ++i) out->tau_c(kBaselineActuated[i]) = tau_a(i);
   out->saturated = allocator_.Allocate(out->tau_c, &out->u);
-  out->tau = allocator_.B() * out->u;
+  out->tau = allocator_.Wrench(out->u);
   out->nu_c.setZero();
   out->nu_c_dot.setZero();
   if (out->saturated) return;  // conditional integration (anti-windup)

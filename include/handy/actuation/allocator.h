@@ -21,6 +21,14 @@ class ThrustAllocator {
   /// Writes the thruster forces for `tau` into *u; returns true when a thruster saturated.
   bool Allocate(const Vector6& tau, ThrustVector* u) const noexcept;
 
+  /// tau = B u, the wrench the forces produce (column by column: B has six fixed rows, so each
+  /// column is a fixed-size vector, cheaper than Eigen's dynamic-size product).
+  Vector6 Wrench(const ThrustVector& u) const noexcept {
+    Vector6 tau = Vector6::Zero();
+    for (Eigen::Index k = 0; k < B_.cols(); ++k) tau += B_.col(k) * u(k);
+    return tau;
+  }
+
   int num_thrusters() const noexcept { return static_cast<int>(B_.cols()); }
   const ConfigMatrix& B() const noexcept { return B_; }
   const AllocationMatrix& B_pinv() const noexcept { return B_pinv_; }
@@ -31,6 +39,7 @@ class ThrustAllocator {
  private:
   ConfigMatrix B_;
   AllocationMatrix B_pinv_;
+  ConfigMatrix B_pinv_T_;  // (B⁺)ᵀ: row k of B⁺ as a fixed-size column, for Allocate's dot products
   ThrustVector min_, max_;
   bool has_limits_ = false;
 };
