@@ -1,6 +1,9 @@
 // Speed of the hot path (Google Benchmark): the control step, one RK4 plant step, one
 // closed-loop step (control + RK4 + checks), and the whole 15,770-step paper task without
-// output. Figures go in the notes; tests never assert timings.
+// output. Figures go in the notes; tests never assert timings. Each benchmark warms up for
+// 0.5 s first. Pin it to one core (taskset -c 1) and compare runs of the whole program: run
+// alone (--benchmark_filter), the paper task was seen about 12 % slower than after the other
+// benchmarks, with the same instruction count (callgrind), cause not found.
 #include <benchmark/benchmark.h>
 
 #include "handy/control/handy_controller.h"
@@ -42,7 +45,7 @@ void BM_ControlStep(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
 }
-BENCHMARK(BM_ControlStep)->Arg(1)->Arg(2)->ArgName("solution");
+BENCHMARK(BM_ControlStep)->Arg(1)->Arg(2)->ArgName("solution")->MinWarmUpTime(0.5);
 
 void BM_ReferenceEvaluate(benchmark::State& state) {
   auto traj = MakeSeabedScan({});
@@ -54,7 +57,7 @@ void BM_ReferenceEvaluate(benchmark::State& state) {
     if (t > 157.0) t = 0.0;
   }
 }
-BENCHMARK(BM_ReferenceEvaluate);
+BENCHMARK(BM_ReferenceEvaluate)->MinWarmUpTime(0.5);
 
 void BM_PlantRk4Step(benchmark::State& state) {
   auto model = testing::RsmModel();
@@ -68,7 +71,7 @@ void BM_PlantRk4Step(benchmark::State& state) {
     benchmark::DoNotOptimize(y);
   }
 }
-BENCHMARK(BM_PlantRk4Step);
+BENCHMARK(BM_PlantRk4Step)->MinWarmUpTime(0.5);
 
 void BM_ClosedLoopStep(benchmark::State& state) {
   auto model = testing::RsmModel();
@@ -86,7 +89,7 @@ void BM_ClosedLoopStep(benchmark::State& state) {
     benchmark::DoNotOptimize(s);
   }
 }
-BENCHMARK(BM_ClosedLoopStep)->Arg(1)->Arg(2)->ArgName("solution");
+BENCHMARK(BM_ClosedLoopStep)->Arg(1)->Arg(2)->ArgName("solution")->MinWarmUpTime(0.5);
 
 void BM_PaperTask(benchmark::State& state) {
   auto model = testing::RsmModel();
@@ -105,7 +108,12 @@ void BM_PaperTask(benchmark::State& state) {
       static_cast<double>(sim.num_steps()) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_PaperTask)->Arg(1)->Arg(2)->ArgName("solution")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperTask)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("solution")
+    ->Unit(benchmark::kMillisecond)
+    ->MinWarmUpTime(0.5);
 
 }  // namespace
 }  // namespace handy

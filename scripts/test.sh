@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's test command: installs the dependencies, builds everything (library, CLI,
-# tests, benchmarks) with warnings as errors and Eigen's assertions on, and runs the C++
+# tests, benchmarks) with Eigen's assertions on (warnings as errors with HANDY_WERROR=ON), and runs the C++
 # and Python test suites.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -42,13 +42,15 @@ void Simulator::Reset() noexcept {
 }
 
 SimulationStatus Simulator::Check(double t) noexcept {
-  for (int i = 0; i < 12; ++i) {
-    if (!std::isfinite(x_(i))) {
-      char buf[128];
-      std::snprintf(buf, sizeof buf, "t = %.3f s: the state became non-finite (%s = %g)", t,
-                    kStateNames[i], x_(i));
-      message_ = buf;
-      return SimulationStatus::kNonFinite;
+  if (!x_.allFinite()) {  // one vectorised test; the loop only names the culprit
+    for (int i = 0; i < 12; ++i) {
+      if (!std::isfinite(x_(i))) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "t = %.3f s: the state became non-finite (%s = %g)", t,
+                      kStateNames[i], x_(i));
+        message_ = buf;
+        return SimulationStatus::kNonFinite;
+      }
     }
   }
   if (std::abs(x_(4)) > config_.max_pitch) {  // theta stays in (-90, 90) deg up to J2's singularity
