@@ -57,6 +57,7 @@ void PrintSummary(const io::RunResult& r, const std::string& out) {
   std::printf("%s: %s (%s, solution %s), %ld steps, %.1f s simulated in %.2f s (%.0f steps/s)\n",
               r.scenario.c_str(), io::StatusName(r.status), r.controller.c_str(),
               r.solution.c_str(), m.steps, m.sim_time_s, r.wall_time_s, r.steps_per_second);
+  if (!r.solution_why.empty()) std::printf("  solution: %s\n", r.solution_why.c_str());
   std::printf("  peak |e| at E: x %.2f mm, y %.2f mm, z %.2f mm\n", 1e3 * m.max_abs_e_x_m,
               1e3 * m.max_abs_e_y_m, 1e3 * m.max_abs_e_z_m);
   std::printf("  peak yaw error %.2f deg, roll %.2f deg, pitch %.2f deg; peak thrust %.2f N\n",

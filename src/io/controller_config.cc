@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstdio>
 
 #include "handy/common/error.h"
 #include "handy/actuation/actuation_analysis.h"
@@ -71,27 +70,35 @@ void HandyToYaml(const ControllerConfig& c, YAML::Node* n) {
   (*n)["exact_H"] = p.exact_H;
 }
 
+// Every valid solution of this vehicle for the config's task and E.
+SolutionSet HandySolutions(const ControllerConfig& c, const VehicleModel& model) {
+  return EnumerateSolutions(AnalyzeActuation(model.B()), c.handy.task, c.handy.tracking_point);
+}
+
 std::unique_ptr<Controller> BuildHandy(const ControllerConfig& c, const ControllerBuildContext& ctx) {
   HandyControllerParams p = c.handy;
-  if (c.handy_solution == "auto") {
-    // Pick from every valid solution of this vehicle (fewest task DOFs given up first) and say
-    // which (docs/vehicles.md); throws ConfigError("controller.solution", why none) otherwise.
-    const SolutionSet set =
-        EnumerateSolutions(AnalyzeActuation(ctx.model->B()), p.task, p.tracking_point);
-    std::string why;
-    p.freed_rotations = SelectSolution(set, "auto", "controller.solution", &why);
-    std::fprintf(stderr, "handy: controller.solution: %s\n", why.c_str());
-  }
+  if (c.handy_solution == "auto") p.freed_rotations = ResolveSolution(c, *ctx.model).freed;
   try {
     return std::make_unique<HandyController>(ctx.model, p);
   } catch (const ConfigError& e) {
     // The design rules name h_E (set by the solution) or tracking_point: scenario keys.
-    // Rule 1 is about where E lies; the other rules about the solution chosen.
+    // Rule 1 is about where E lies; the other rules about the solution chosen, so the
+    // message then lists the solutions that are valid.
     const bool rule1 = e.message().rfind("rule 1", 0) == 0;
     if (e.key() == "tracking_point" || (e.key() == "h_E" && rule1)) {
       throw ConfigError("controller.tracking_point", e.message());
     }
-    if (e.key() == "h_E") throw ConfigError("controller.solution", e.message());
+    if (e.key() == "h_E" || e.key() == "controller.solution") {
+      const SolutionSet set = HandySolutions(c, *ctx.model);
+      std::string valid;
+      for (const auto& s : set.solutions) valid += (valid.empty() ? "'" : ", '") + s.Name() + "'";
+      throw ConfigError("controller.solution",
+                        e.message() + (set.no_compensation_needed
+                                           ? "; this vehicle needs no compensation for the task: "
+                                             "use 'none'"
+                                           : "; valid for this vehicle, task and tracking point: " +
+                                                 (valid.empty() ? std::string("none") : valid)));
+    }
     throw;
   }
 }
@@ -384,5 +391,19 @@ std::unique_ptr<Controller> BuildController(const ControllerConfig& c,
 Vector3 ControllerTrackingPoint(const ControllerConfig& c) { return Find(c.kind).tracking_point(c); }
 
 std::string ControllerSolutionName(const ControllerConfig& c) { return Find(c.kind).solution(c); }
+
+ResolvedSolution ResolveSolution(const ControllerConfig& c, const VehicleModel& model) {
+  ResolvedSolution r;
+  r.name = ControllerSolutionName(c);
+  if (c.kind != "handy") return r;
+  r.freed = c.handy.freed_rotations;
+  if (c.handy_solution != "auto") return r;
+  r.freed = SelectSolution(HandySolutions(c, model), "auto", "controller.solution", &r.why);
+  std::vector<std::string> names;
+  for (int i = 3; i < 6; ++i)
+    if (r.freed(i) != 0.0) names.emplace_back(kDofNames[static_cast<size_t>(i)]);
+  r.name = names.empty() ? "none" : Join(names, "+");
+  return r;
+}
 
 }  // namespace handy::io

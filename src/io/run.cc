@@ -64,7 +64,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   RunResult r;
   r.scenario = scenario.name;
   r.controller = scenario.controller.kind;
-  r.solution = ControllerSolutionName(scenario.controller);
+  const ResolvedSolution solution = ResolveSolution(scenario.controller, *b.model);
+  r.solution = solution.name;
+  r.solution_why = solution.why;
   r.dt = b.sim.dt;
   r.tracking_point = b.sim.tracking_point;
   for (const Thruster& t : b.model->params().thrusters) r.thruster_names.push_back(t.name);
@@ -133,6 +135,7 @@ std::string MetricsJson(const RunResult& r) {
   j["scenario"] = r.scenario;
   j["controller"] = r.controller;
   j["solution"] = r.solution;
+  j["solution_choice"] = r.solution_why;  // non-empty for solution: auto
   j["status"] = StatusName(r.status);
   j["message"] = r.message;
   j["steps"] = m.steps;

@@ -148,6 +148,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   for (const std::string& text : override_texts) {
     overrides.push_back(ParseOverride(text));
     source->overrides.push_back(overrides.back().key);
+    source->override_texts.push_back(text);
   }
   // An override inside a vehicle given by path: inline the file's map first, so the override
   // has a map to land in (errors on the other keys still name the vehicle file).
@@ -176,7 +177,13 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   n["name"] = s.name;
   n["description"] = s.description;
   n["vehicle"] = VehicleToYaml(s.vehicle);
-  n["controller"] = ControllerConfigToYaml(s.controller);
+  ControllerConfig controller = s.controller;  // solution auto: name the one picked
+  if (controller.kind == "handy" && controller.handy_solution == "auto") {
+    const ResolvedSolution picked = ResolveSolution(controller, *built.model);
+    controller.handy_solution = picked.name;
+    controller.handy.freed_rotations = picked.freed;
+  }
+  n["controller"] = ControllerConfigToYaml(controller);
   n["trajectory"] = TrajectoryToYaml(s.trajectory);
   n["environment"]["current"]["speed"] = YamlNumber(s.environment.current_speed);
   n["environment"]["current"]["direction_deg"] = YamlNumber(s.environment.current_direction_deg);
@@ -191,7 +198,7 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
     header += "# From " + s.source->file;
     if (!s.vehicle.file.empty()) header += " with the vehicle " + s.vehicle.file;
     header += ".\n";
-    for (const std::string& o : s.source->overrides) header += "# Override: --set " + o + "\n";
+    for (const std::string& o : s.source->override_texts) header += "# Override: --set " + o + "\n";
   }
   return header + EmitYaml(n);
 }

@@ -58,7 +58,7 @@ TEST(RunFolder, CsvHeaderAndRows) {
 
   const nlohmann::json m = nlohmann::json::parse(ReadFile(dir.path() / "run" / "metrics.json"));
   const std::vector<std::string> keys = {
-      "scenario", "controller", "solution", "status", "message", "steps", "sim_time_s",
+      "scenario", "controller", "solution", "solution_choice", "status", "message", "steps", "sim_time_s",
       "wall_time_s", "steps_per_second", "max_abs_e_x_m", "max_abs_e_y_m", "max_abs_e_z_m",
       "rms_e_x_m", "rms_e_y_m", "rms_e_z_m", "max_abs_e_psi_deg", "max_abs_phi_deg",
       "max_abs_theta_deg", "max_thruster_force_N", "thrust_effort_N2s", "final_e_x_m",
@@ -67,6 +67,7 @@ TEST(RunFolder, CsvHeaderAndRows) {
   for (const auto& k : keys) EXPECT_TRUE(m.contains(k)) << k;
   EXPECT_EQ(m["status"], "finished");
   EXPECT_EQ(m["solution"], "roll");
+  EXPECT_EQ(m["solution_choice"], "");  // only "auto" says why
   EXPECT_EQ(m["steps"], 200);
   EXPECT_EQ(m["thrust_effort_N2s"].get<double>(), r.metrics.thrust_effort_N2s);
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "run" / "scenario.yaml"));

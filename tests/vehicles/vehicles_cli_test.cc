@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -26,6 +28,10 @@ Result Cli(const std::string& args) {
 
 std::string V(const char* f) { return std::string(HANDY_SOURCE_DIR) + "/vehicles/" + f; }
 std::string S(const char* f) { return std::string(HANDY_SOURCE_DIR) + "/scenarios/" + f; }
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 TEST(VehiclesCli, SolutionsRsmListsHpAndHr) {
   const Result r = Cli("solutions " + V("rsm.yaml") + " --task surge,sway,heave,yaw --point 0.2,0,0.2");
@@ -81,17 +87,38 @@ TEST(VehiclesCli, BadInputExitsTwo) {
 }
 
 TEST(VehiclesCli, ScenarioSolutionAutoSaysWhich) {
+  // The summary says which and why, once; metrics.json and scenario.yaml record the solution
+  // picked (not "auto"), so the resolved scenario runs the same solution again.
+  const std::string dir = "/tmp/handy_vehicles_cli_auto";
   const Result r = Cli("run " + S("paper-hp.yaml") +
-                       " --set controller.solution=auto --set simulation.duration=2 -q -f -o " +
-                       "/tmp/handy_vehicles_cli_auto");
+                       " --set controller.solution=auto --set simulation.duration=2 -f -o " + dir);
   EXPECT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_NE(r.out.find("auto picked 'roll' (2 valid: 'roll' and 'yaw'"), std::string::npos) << r.out;
+  const std::string why = "auto picked 'roll' (2 valid: 'roll' and 'yaw'";
+  const size_t at = r.out.find(why);
+  EXPECT_NE(at, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(why, at + 1), std::string::npos) << "said twice:\n" << r.out;
+  EXPECT_NE(r.out.find("solution roll)"), std::string::npos) << r.out;
+  const std::string metrics = ReadFile(dir + "/metrics.json");
+  EXPECT_NE(metrics.find("\"solution\": \"roll\""), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"solution_choice\": \"" + why), std::string::npos) << metrics;
+  EXPECT_NE(ReadFile(dir + "/scenario.yaml").find("solution: roll"), std::string::npos);
   const Result none = Cli("run " + S("rsm-failed-vertical-sway.yaml") +
                           " --set controller.task=[surge,sway,heave,yaw]"
                           " --set controller.solution=auto -q -f -o /tmp/handy_vehicles_cli_none");
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.out.find("controller.solution: no valid solution"), std::string::npos) << none.out;
   EXPECT_NE(none.out.find("heave cannot be compensated"), std::string::npos) << none.out;
+}
+
+TEST(VehiclesCli, UnusableNamedSolutionListsTheValidOnes) {
+  // The torpedo has no roll thruster: roll cannot compensate (rule 2); yaw+pitch can.
+  const Result r = Cli("run " + S("torpedo-x4-yaw-pitch.yaml") +
+                       " --set controller.solution=roll -q -f -o /tmp/handy_vehicles_cli_roll");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("roll cannot compensate"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rule 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("valid for this vehicle, task and tracking point: 'yaw+pitch'"),
+            std::string::npos) << r.out;
 }
 
 TEST(VehiclesCli, OpenLoopScenario) {

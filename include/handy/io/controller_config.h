@@ -65,8 +65,19 @@ std::unique_ptr<Controller> BuildController(const ControllerConfig& config,
 /// [m] the tracking point E (body frame) whose errors the run logs.
 Vector3 ControllerTrackingPoint(const ControllerConfig& config);
 
-/// The solution name written to metrics.json ("roll", "yaw", "none", ...).
+/// The solution name as configured ("roll", "yaw", "none", "auto", ...).
 std::string ControllerSolutionName(const ControllerConfig& config);
+
+/// The solution a run uses: for kind handy with solution "auto", the one picked for this
+/// vehicle's thrusters, the task and E (fewest task DOFs given up first, docs/vehicles.md),
+/// with why; otherwise the configured name and an empty `why`. Throws
+/// ConfigError("controller.solution") when "auto" finds no valid solution.
+struct ResolvedSolution {
+  std::string name;  ///< "roll", "yaw", "none", ...: never "auto"
+  std::string why;   ///< for "auto": which solutions were valid and why this one
+  DofMask freed = DofMask::Zero();
+};
+ResolvedSolution ResolveSolution(const ControllerConfig& config, const VehicleModel& model);
 
 /// The kinds the table knows, in table order.
 std::vector<std::string> ControllerKinds();

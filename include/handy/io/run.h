@@ -28,7 +28,8 @@ struct RunOptions {
 struct RunResult {
   std::string scenario;    ///< scenario name
   std::string controller;  ///< controller kind
-  std::string solution;    ///< ControllerSolutionName
+  std::string solution;    ///< the solution run (ResolveSolution: "auto" resolved)
+  std::string solution_why;  ///< for solution "auto": what was picked and why; else empty
   SimulationStatus status = SimulationStatus::kRunning;
   std::string message;     ///< the simulator's message when the run failed, else empty
   double dt = 0.0;         ///< [s]

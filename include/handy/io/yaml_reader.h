@@ -43,6 +43,8 @@ struct YamlSource {
   std::string override_prefix;
   /// Full dotted keys set with --set (with their prefix, as the user typed them).
   std::vector<std::string> overrides;
+  /// The --set texts themselves (KEY=VALUE), for the resolved scenario's header.
+  std::vector<std::string> override_texts;
   /// Appended to file errors, e.g. " (the vehicle of scenarios/x.yaml)".
   std::string note;
 };
