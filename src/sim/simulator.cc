@@ -24,6 +24,13 @@ Simulator::Simulator(const VehicleModel& model, Controller& controller, const Tr
     throw ConfigError("simulation.duration", "expected a finite duration [s]");
   }
   if (!config_.eta0.allFinite()) throw ConfigError("initial", "the initial pose is not finite");
+  if (std::abs(config_.eta0(4)) > config_.max_pitch) {  // J2 (eq. 2c) is singular at ±90 deg
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the initial pitch (%.2f deg) is beyond the Euler-angle limit "
+                  "of ±%.1f deg (J2 of eq. 2c is singular at ±90 deg)", Deg(config_.eta0(4)),
+                  Deg(config_.max_pitch));
+    throw ConfigError("initial.attitude_deg", buf);
+  }
   if (!config_.nu0.allFinite()) throw ConfigError("initial.nu", "the initial velocity is not finite");
   if (!config_.current_ned.allFinite()) throw ConfigError("environment.current", "the current is not finite");
   duration_ = config_.duration > 0.0 ? config_.duration : trajectory_.duration();

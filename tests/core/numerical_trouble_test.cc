@@ -82,6 +82,27 @@ TEST(NumericalTrouble, PitchPastTheLimitStopsAtTheSingularity) {
   EXPECT_LT(sim.time(), 0.2);
 }
 
+TEST(NumericalTrouble, InitialPitchBeyondTheLimitIsAConfigError) {
+  // Started beyond 89 deg, the run would stop after its first step: refused up front instead.
+  const auto model = testing::RsmModel();
+  const auto scan = testing::PaperScan();
+  NanAfter controller(model->num_thrusters(), 1e300);
+  for (double deg : {89.5, -95.0}) {
+    SimulationConfig sc = testing::PaperStart();
+    sc.eta0(4) = Rad(deg);
+    try {
+      Simulator sim(*model, controller, *scan, sc);
+      ADD_FAILURE() << "initial pitch " << deg << " deg accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "initial.attitude_deg");
+      EXPECT_NE(std::string(e.what()).find("initial pitch"), std::string::npos) << e.what();
+    }
+  }
+  SimulationConfig sc = testing::PaperStart();
+  sc.eta0(4) = Rad(88.0);  // within the limit: accepted
+  EXPECT_NO_THROW(Simulator(*model, controller, *scan, sc));
+}
+
 TEST(NumericalTrouble, DivergingStateStops) {
   const auto model = testing::RsmModel();
   const auto scan = testing::PaperScan();
