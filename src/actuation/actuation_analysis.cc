@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "handy/actuation/thrusters.h"
+#include "handy/common/text.h"
 
 namespace handy {
 namespace {
@@ -17,16 +18,6 @@ std::string Number(double v) {
 }
 
 std::string DofName(int k) { return std::string(kDofNames[static_cast<size_t>(k)]); }
-
-// "a", "a and b", "a, b and c".
-std::string JoinAnd(const std::vector<std::string>& items) {
-  std::string s;
-  for (size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) s += (i + 1 == items.size()) ? " and " : ", ";
-    s += items[i];
-  }
-  return s;
-}
 
 // Reduced row-echelon form of the rows of A (in place); returns the pivot column of each
 // non-zero row, rows beyond them are zeroed. Partial pivoting with an absolute tolerance.

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "handy/common/error.h"
+#include "handy/common/text.h"
 #include "handy/guidance/handy_matrix.h"
 #include "handy/kinematics/kinematics.h"
 #include "handy/model/stability.h"
@@ -21,15 +22,6 @@ std::string Number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.4g", v);
   return buf;
-}
-
-std::string JoinAnd(const std::vector<std::string>& items) {
-  std::string s;
-  for (size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) s += (i + 1 == items.size()) ? " and " : ", ";
-    s += items[i];
-  }
-  return s;
 }
 
 std::string MaskNames(const DofMask& m) { return DofListString(m); }

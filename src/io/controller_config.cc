@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "handy/common/error.h"
+#include "handy/common/text.h"
 #include "handy/actuation/actuation_analysis.h"
 #include "handy/guidance/handy_matrix.h"
 #include "handy/guidance/solutions.h"
@@ -90,8 +91,9 @@ std::unique_ptr<Controller> BuildHandy(const ControllerConfig& c, const Controll
     }
     if (e.key() == "h_E" || e.key() == "controller.solution") {
       const SolutionSet set = HandySolutions(c, *ctx.model);
-      std::string valid;
-      for (const auto& s : set.solutions) valid += (valid.empty() ? "'" : ", '") + s.Name() + "'";
+      std::vector<std::string> names;
+      for (const auto& s : set.solutions) names.push_back("'" + s.Name() + "'");
+      const std::string valid = JoinAnd(names);
       throw ConfigError("controller.solution",
                         e.message() + (set.no_compensation_needed
                                            ? "; this vehicle needs no compensation for the task: "

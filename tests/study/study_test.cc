@@ -158,10 +158,11 @@ TEST(StudyFile, CommandLineOverrideErrorsNameTheOverride) {
 
 // ---- running ----------------------------------------------------------------------------------
 
-/// Pitch started at 89.5 deg, beyond the simulator's limit of 89 deg (the Euler-angle
-/// singularity): the run stops on its first step, a numerical failure inside the study.
+/// Pitch started at 85 deg and pitching up at 1 rad/s (RSM has no pitch actuation): the run
+/// crosses the simulator's 89 deg limit (the Euler-angle singularity) at t = 0.11 s, a
+/// numerical failure inside the study.
 const std::string kFailingRun =
-    "  - {label: tips-over, set: {initial.attitude_deg: [0, 89.5, 0]}}\n";
+    "  - {label: tips-over, set: {initial.attitude_deg: [0, 85, 0], initial.nu: [0, 0, 0, 0, 1, 0]}}\n";
 
 nlohmann::json ReadJson(const fs::path& file) { return nlohmann::json::parse(ReadFile(file)); }
 
@@ -202,7 +203,7 @@ TEST(RunStudy, AnExpectedFailureIsNotAnError) {
   const std::string file = WriteFile(
       dir.path() / "s.yaml",
       ShortStudy("  - {label: A}\n  - {label: tips-over, expect: failed, note: on purpose, "
-                 "set: {initial.attitude_deg: [0, 89.5, 0]}}\n"));
+                 "set: {initial.attitude_deg: [0, 85, 0], initial.nu: [0, 0, 0, 0, 1, 0]}}\n"));
   const Study study = LoadStudy(file);
   const StudyResult r = RunStudy(study, ValidateStudy(study), dir.path() / "out", {});
   EXPECT_TRUE(r.ok());
