@@ -15,6 +15,9 @@ void BindGuidance(pybind11::module_& m);
 void BindKinematics(pybind11::module_& m);
 /// model: VehicleModel from a vehicle file (paper eq. 7).
 void BindModel(pybind11::module_& m);
+/// control, trajectory, sim: single steps of HandyController (paper eqs. 11-15, 21), the
+/// reference trajectories (section 2.1) and the RK4 plant step (eq. 7).
+void BindControl(pybind11::module_& m);
 /// io: scenarios, runs, run folders (the library behind `handy run`).
 void BindIo(pybind11::module_& m);
 

@@ -23,5 +23,6 @@ PYBIND11_MODULE(_handy, m) {
   handy::python::BindGuidance(m);
   handy::python::BindKinematics(m);
   handy::python::BindModel(m);
+  handy::python::BindControl(m);
   handy::python::BindIo(m);
 }
