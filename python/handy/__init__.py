@@ -1,6 +1,7 @@
 """handy from Python, for analysis: the Handy matrix H of Degorre, Fossen, Chocron, Delaleau,
 "A Model-Based Kinematic Guidance Method for Control of Underactuated AUVs", the vehicle model,
-and scenario runs as `handy run` does them (docs/python.md).
+the controller and the plant step by step, and scenario runs as `handy run` does them
+(docs/python.md).
 
     import handy
     result = handy.run_scenario("scenarios/paper-hp.yaml", ["trajectory.speed=0.3"])
@@ -13,6 +14,9 @@ The compiled part is handy._handy, built into <build>/python/handy/ (PYTHONPATH=
 
 from ._handy import (
     DOF_NAMES,
+    HandyController,
+    PathTrajectory,
+    Reference,
     RunResult,
     Scenario,
     VehicleModel,
@@ -27,11 +31,14 @@ from ._handy import (
     kinematic_matrix_inverse,
     load_scenario,
     parse_dof_list,
+    plant_rk4_step,
     rotation_body_to_ned,
     run,
     run_scenario,
+    seabed_scan,
     skew,
     ssa,
+    straight_line,
     tracking_point_pose,
     tracking_transform,
     tracking_transform_inverse,
@@ -39,6 +46,9 @@ from ._handy import (
 
 __all__ = [
     "DOF_NAMES",
+    "HandyController",
+    "PathTrajectory",
+    "Reference",
     "RunResult",
     "Scenario",
     "VehicleModel",
@@ -53,11 +63,14 @@ __all__ = [
     "kinematic_matrix_inverse",
     "load_scenario",
     "parse_dof_list",
+    "plant_rk4_step",
     "rotation_body_to_ned",
     "run",
     "run_scenario",
+    "seabed_scan",
     "skew",
     "ssa",
+    "straight_line",
     "tracking_point_pose",
     "tracking_transform",
     "tracking_transform_inverse",

@@ -23,7 +23,7 @@ sys.path.insert(0, os.path.join(BUILD, "python"))
 handy = pytest.importorskip("handy", reason=f"handy module not built in {BUILD}/python")
 # The step API, from the package once python/handy/__init__.py re-exports it, else from the
 # compiled module itself.
-api = handy if hasattr(handy, "HandyController") else handy._handy
+api = handy
 
 RSM = os.path.join(REPO, "vehicles", "rsm.yaml")
 PAPER_HR = os.path.join(REPO, "scenarios", "paper-hr.yaml")
