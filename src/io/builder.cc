@@ -76,7 +76,7 @@ BuiltScenario BuildScenario(const Scenario& s) {
     const Vector3 p_E = ref0.eta.head<3>() + s.initial.E_offset;
     const Vector3 attitude(Rad(s.initial.attitude_deg.x()), Rad(s.initial.attitude_deg.y()),
                            ref0.eta(5) + Rad(s.initial.attitude_deg.z()));
-    c.eta0 = BodyPoseFromTrackingPoint(p_E, attitude, c.tracking_point);
+    c.eta0 = BodyPoseFromTrackingPoint(p_E, attitude, *c.tracking_point);
     if (s.initial.nu) {
       c.nu0 = *s.initial.nu;
     } else {

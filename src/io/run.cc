@@ -68,7 +68,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   r.solution = solution.name;
   r.solution_why = solution.why;
   r.dt = b.sim.dt;
-  r.tracking_point = b.sim.tracking_point;
+  r.tracking_point = *b.sim.tracking_point;
   for (const Thruster& t : b.model->params().thrusters) r.thruster_names.push_back(t.name);
   r.resolved_yaml = ResolvedScenarioYaml(scenario);
 

@@ -33,6 +33,8 @@ Simulator::Simulator(const VehicleModel& model, Controller& controller, const Tr
   }
   if (!config_.nu0.allFinite()) throw ConfigError("initial.nu", "the initial velocity is not finite");
   if (!config_.current_ned.allFinite()) throw ConfigError("environment.current", "the current is not finite");
+  tracking_point_ = config_.tracking_point.value_or(controller_.tracking_point());
+  if (!tracking_point_.allFinite()) throw ConfigError("tracking_point", "expected finite coordinates [m]");
   duration_ = config_.duration > 0.0 ? config_.duration : trajectory_.duration();
   num_steps_ = static_cast<long>(std::ceil(duration_ / config_.dt - 1e-9));
   if (num_steps_ < 1) throw ConfigError("simulation.duration", "the run has no step");
@@ -99,7 +101,7 @@ SimulationStatus Simulator::Step(Sample* s) noexcept {
   s->ref = in.ref;
   const EulerTrig c(in.eta.tail<3>());  // shared by the controller, the logged error and RK4
   in.trig = &c;
-  s->error = TrackingError(in.ref, in.eta, c, config_.tracking_point);
+  s->error = TrackingError(in.ref, in.eta, c, tracking_point_);
   controller_.Step(in, config_.dt, &s->control);
   for (Eigen::Index i = 0; i < s->control.u.size(); ++i) {
     if (!std::isfinite(s->control.u(i))) {
@@ -136,7 +138,7 @@ SimulationStatus Simulator::Run(std::vector<Sample>* log, void (*progress)(doubl
     last.eta = x_.head<6>();
     last.nu = x_.tail<6>();
     last.ref = trajectory_.Evaluate(t_);
-    last.error = TrackingError(last.ref, last.eta, config_.tracking_point);
+    last.error = TrackingError(last.ref, last.eta, tracking_point_);
     ControlInput in{t_, last.eta, last.nu, last.ref};
     controller_.Step(in, 0.0, &last.control);
     log->push_back(last);

@@ -40,7 +40,8 @@ inline std::unique_ptr<PathTrajectory> PaperScan() { return MakeSeabedScan(Seabe
 inline SimulationConfig PaperStart(const Vector3& p_E = Vector3(0.0, 0.0, 2.0), double dt = 0.01) {
   SimulationConfig sc;
   sc.dt = dt;
-  sc.eta0 = BodyPoseFromTrackingPoint(p_E, Vector3::Zero(), sc.tracking_point);
+  // E of Table 1; the logged errors are those of the controller's tracking point.
+  sc.eta0 = BodyPoseFromTrackingPoint(p_E, Vector3::Zero(), Vector3(0.2, 0.0, 0.2));
   sc.nu0 << 0.25, 0, 0, 0, 0, 0;
   return sc;
 }

@@ -45,6 +45,10 @@ class Controller {
   virtual void Reset() noexcept = 0;
   /// Control at t_k from the sampled state, then internal state t_k -> t_k + dt.
   virtual void Step(const ControlInput& in, double dt, ControlOutput* out) noexcept = 0;
+  /// [m] The point of the body (body frame) whose pose the controller drives to the
+  /// reference: E for the paper's controller and the baselines; the body origin by default.
+  /// The simulator logs the errors of this point unless told otherwise.
+  virtual Vector3 tracking_point() const noexcept { return Vector3::Zero(); }
 };
 
 }  // namespace handy

@@ -45,6 +45,7 @@ class HandyController final : public Controller {
   HandyController(std::shared_ptr<const VehicleModel> model, const HandyControllerParams& p);
 
   std::string_view name() const noexcept override { return "handy"; }
+  Vector3 tracking_point() const noexcept override { return guidance_.E(); }
   void Reset() noexcept override { chi_.setZero(); }
   void Step(const ControlInput& in, double dt, ControlOutput* out) noexcept override;
 

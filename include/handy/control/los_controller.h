@@ -52,6 +52,7 @@ class LosController final : public Controller {
                 const LosParams& p);
 
   std::string_view name() const noexcept override { return "los"; }
+  Vector3 tracking_point() const noexcept override { return params_.tracking_point; }
   void Reset() noexcept override;
   void Step(const ControlInput& in, double dt, ControlOutput* out) noexcept override;
 

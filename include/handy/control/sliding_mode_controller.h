@@ -79,6 +79,7 @@ class SlidingModeController final : public Controller {
   SlidingModeController(std::shared_ptr<const VehicleModel> model, const SmcParams& p);
 
   std::string_view name() const noexcept override { return "smc"; }
+  Vector3 tracking_point() const noexcept override { return params_.tracking_point; }
   void Reset() noexcept override { integral_.setZero(); }
   void Step(const ControlInput& in, double dt, ControlOutput* out) noexcept override;
 

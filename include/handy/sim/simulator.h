@@ -6,6 +6,7 @@
 // reserved) nor throw.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,8 @@ struct SimulationConfig {
   Vector3 current_ned = Vector3::Zero();  ///< [m/s] constant current (NED)
   Vector6 eta0 = Vector6::Zero();         ///< initial pose of the body origin
   Vector6 nu0 = Vector6::Zero();          ///< initial body velocity
-  Vector3 tracking_point = Vector3(0.2, 0.0, 0.2);  ///< [m] E, for the logged errors
+  /// [m] E, the point whose errors are logged; unset: the controller's tracking_point().
+  std::optional<Vector3> tracking_point;
   /// Stop when |position| or |velocity| exceeds these (a diverging state).
   double max_position = 1e4;   ///< [m]
   double max_velocity = 1e3;   ///< [m/s or rad/s]
@@ -60,6 +62,8 @@ class Simulator {
                        void* progress_data = nullptr);
 
   double time() const noexcept { return t_; }
+  /// [m] The point whose errors Sample::error holds (the config's, else the controller's).
+  const Vector3& tracking_point() const noexcept { return tracking_point_; }
   long step_index() const noexcept { return k_; }
   const Vector12& state() const noexcept { return x_; }
   /// What went wrong, when the status is not kRunning/kFinished (e.g. "t = 12.340 s: w is nan").
@@ -77,6 +81,7 @@ class Simulator {
   long k_ = 0;
   double t_ = 0.0;
   Vector12 x_ = Vector12::Zero();
+  Vector3 tracking_point_ = Vector3::Zero();
   std::string message_;
 };
 
