@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto trajectory = MakeSeabedScan({});  // 3 rails of 10 m, turns of 1.5 m, 0.25 m/s
-  const Vector3 E = controller->guidance().E();
+  const Vector3 E = controller->tracking_point();
 
   // Start on the reference with E at 2 m depth, moving at the path speed.
   Vector12 x;
