@@ -13,6 +13,7 @@
   X(Run)                  \
   X(Matrix)               \
   X(Compare)              \
+  X(Sweep)                \
   X(Solutions)            \
   X(Check)                \
   /* end of the command list */

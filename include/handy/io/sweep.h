@@ -1,0 +1,205 @@
+// Sweep files (studies/sweep-*.yaml) and `handy sweep`: many variants of one scenario,
+// a cartesian grid of parameter values and/or Monte Carlo draws, run in parallel; the result
+// is a table of the runs' metrics (runs.csv) and statistics per grid point (summary.md,
+// summary.json), without per-run timeseries. The format is documented in
+// docs/configuration.md ("Sweep files").
+//
+//   Sweep sweep = LoadSweep("studies/sweep-hr-speed-current.yaml", {"simulation.dt=0.02"});
+//   std::vector<SweepRun> runs = ExpandSweep(sweep);   // overrides and values of every run
+//   ValidateSweep(sweep, runs);                        // bad keys/values before anything runs
+//   SweepResult r = RunSweep(sweep, runs, "out/sweep", {.jobs = 2, .force = true});
+//
+// Run i is LoadScenario(base, runs[i].overrides) followed by RunScenario; its overrides are,
+// in order: name=<sweep name>-<i>, the sweep's `set`, the grid point's values, the Monte
+// Carlo draws, the command line's --set. Draws come from std::mt19937_64 seeded with the
+// sweep's seed and the run index only, so a run's values depend neither on --jobs nor on the
+// other runs, and every value is written in the shortest text that reads back to the same
+// double (YamlNumber): the `overrides` column of runs.csv reproduces the run bit for bit.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "handy/io/run.h"
+
+namespace handy::io {
+
+/// Largest number of runs a sweep may expand to (grid points times samples).
+inline constexpr size_t kMaxSweepRuns = 100000;
+
+/// One `grid:` key and its values.
+struct SweepGridAxis {
+  std::string key;                  ///< dotted scenario key, as for --set
+  std::vector<std::string> values;  ///< each value as one-line YAML (the override's VALUE)
+  /// runs.csv columns of this key: the key, or KEY[j] when every value is a list of numbers
+  /// of the same length.
+  std::vector<std::string> columns;
+  /// cells[v][c]: the text of column c for value v.
+  std::vector<std::vector<std::string>> cells;
+};
+
+/// One `monte_carlo.uniform:` key: each component drawn uniformly in [low, high].
+struct SweepUniform {
+  std::string key;
+  std::vector<double> low, high;  ///< one entry for a scalar key, n for a vector key
+  bool is_list = false;           ///< the bounds were lists: the draw is written as a list
+  /// runs.csv columns: the key, or KEY[j] for each component of a list.
+  std::vector<std::string> Columns() const;
+};
+
+struct SweepMonteCarlo {
+  size_t samples = 0;  ///< draws per grid point; 0: no Monte Carlo
+  uint64_t seed = 1;
+  std::vector<SweepUniform> uniform;
+  size_t Components() const;  ///< numbers drawn per run
+};
+
+struct Sweep {
+  std::string name;
+  std::string description;
+  std::string file;  ///< the sweep file as the user gave it
+  std::string base;  ///< the base scenario file, resolved against the sweep file
+  std::vector<std::string> set;            ///< KEY=VALUE of the sweep's `set:`, in file order
+  std::vector<SweepGridAxis> grid;         ///< in file order; the last key varies fastest
+  SweepMonteCarlo monte_carlo;
+  std::vector<std::string> cli_overrides;  ///< --set of the command line, applied last
+
+  size_t GridPoints() const;       ///< product of the grid's value counts (1 without a grid)
+  size_t SamplesPerPoint() const;  ///< monte_carlo.samples (1 without Monte Carlo)
+  size_t RunCount() const { return GridPoints() * SamplesPerPoint(); }
+};
+
+/// One run of the sweep: index = point * SamplesPerPoint() + sample.
+struct SweepRun {
+  size_t index = 0;
+  size_t point = 0;   ///< grid point (0 without a grid)
+  size_t sample = 0;  ///< Monte Carlo sample within the point
+  std::vector<size_t> grid_choice;  ///< the value index of each grid axis
+  std::vector<double> draws;        ///< the Monte Carlo numbers, keys in file order, flattened
+  /// KEY=VALUE overrides in the order they apply (the first sets the scenario name).
+  std::vector<std::string> overrides;
+  /// Where each override came from, parallel to `overrides`: "name", "set", "grid.KEY",
+  /// "monte_carlo.uniform.KEY" or "--set".
+  std::vector<std::string> override_origins;
+  /// The overrides that reproduce the run after `handy run BASE` (all but the name).
+  std::vector<std::string> ReproducingOverrides() const;
+};
+
+/// Reads a sweep file strictly (unknown keys, empty or duplicate grid values, low > high,
+/// bounds of different lengths, neither grid nor monte_carlo, more than kMaxSweepRuns runs are
+/// errors). Throws InputError naming the sweep file and the key.
+Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_overrides = {});
+
+/// The Monte Carlo numbers of run `index` (empty without Monte Carlo): a std::mt19937_64
+/// seeded with std::seed_seq{seed, index} (32-bit halves), then for each uniform key in file
+/// order and each component std::uniform_real_distribution<double>(low, high).
+std::vector<double> SweepDraws(const SweepMonteCarlo& monte_carlo, size_t index);
+
+/// Every run of the sweep, in index order: grid points in the cartesian product's order (the
+/// last grid key fastest), each with its samples.
+std::vector<SweepRun> ExpandSweep(const Sweep& sweep);
+
+/// Loads and builds the first run of every grid point, and the first grid point with every
+/// Monte Carlo key at its low and at its high bound, so that bad keys and values are found
+/// before anything runs. Throws InputError "SWEEP: grid.KEY: ..." (or monte_carlo.uniform.KEY,
+/// set.KEY, base; "--set KEY" for the command line's overrides).
+void ValidateSweep(const Sweep& sweep, const std::vector<SweepRun>& runs);
+
+struct SweepOptions {
+  int jobs = 2;        ///< runs simulated at the same time (threads), >= 1
+  bool force = false;  ///< replace an existing non-empty output folder
+  /// Called after each run (from any thread, serialised) with the runs done, the total and
+  /// the time since the start [s]; may be empty.
+  std::function<void(size_t done, size_t total, double elapsed_s)> progress;
+};
+
+/// What became of one run (no samples: they are freed once the metrics are computed).
+struct SweepRunOutcome {
+  bool simulated = false;  ///< false: the run could not start (message says why)
+  SimulationStatus status = SimulationStatus::kRunning;
+  std::string message;  ///< the simulator's message (or the exception) when it failed
+  std::string solution;  ///< the solution run (auto resolved); empty for other controllers
+  Metrics metrics;       ///< up to the failing step for a failed run
+  double wall_time_s = 0.0;  ///< [s] simulation only
+  double steps_per_second = 0.0;
+
+  bool finished() const noexcept { return simulated && status == SimulationStatus::kFinished; }
+};
+
+struct SweepResult {
+  std::filesystem::path out_dir;
+  std::vector<SweepRunOutcome> runs;  ///< in index order
+  double wall_time_s = 0.0;           ///< [s] the whole sweep
+  int jobs = 1;                       ///< threads used
+
+  size_t Finished() const;
+};
+
+/// Runs every run (jobs at a time) and writes runs.csv, summary.md, summary.json and
+/// sweep.yaml into a temporary sibling folder that replaces out_dir at the end. Refuses a
+/// non-empty out_dir without force before running anything (InputError). A run that fails
+/// numerically is a row with status failed, not an error.
+SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                     const std::filesystem::path& out_dir, const SweepOptions& options);
+
+/// Statistics of one quantity over the finished runs of a group (count 0: all zero).
+struct SweepStat {
+  size_t count = 0;
+  double mean = 0.0;
+  double stddev = 0.0;  ///< sample standard deviation, sqrt(sum (x - mean)^2 / (n - 1)); 0 for n = 1
+  double min = 0.0, max = 0.0;
+};
+
+/// The quantities summarised per group: the key in summary.json, the label in summary.md,
+/// and the value of a run (in the unit of the key's suffix).
+struct SweepQuantity {
+  const char* key;
+  const char* label;
+  double (*value)(const Metrics&);
+};
+/// max_abs_e_{x,y,z}_mm, max_abs_e_xyz_mm (the largest of the three: the peak of the
+/// infinity norm of E's position error), max_abs_e_psi_deg, max_abs_phi_deg,
+/// max_thruster_force_N.
+const std::vector<SweepQuantity>& SweepQuantities();
+
+/// One grid point (or the whole sweep without a grid).
+struct SweepGroup {
+  size_t point = 0;
+  std::string label;  ///< "trajectory.speed=0.15, controller.solution=roll", or "all runs"
+  size_t runs = 0, finished = 0;
+  std::vector<SweepStat> stats;  ///< parallel to SweepQuantities()
+  bool has_worst = false;        ///< false when no run finished
+  size_t worst = 0;              ///< index of the finished run with the largest max_abs_e_xyz
+};
+
+std::vector<SweepGroup> SummarizeSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                                       const SweepResult& result);
+
+/// `handy run BASE --set 'KEY=VALUE' ... --out out/<sweep name>-<index>` for one run.
+std::string ReproduceCommand(const Sweep& sweep, const SweepRun& run);
+
+/// runs.csv: index, the grid columns, the Monte Carlo columns, status, message, the
+/// metrics.json numbers (steps .. final_e_psi_deg, full precision), overrides (the
+/// ReproducingOverrides joined with ';'). Fields holding , " or a newline are quoted (RFC 4180).
+std::string RunsCsv(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                    const SweepResult& result);
+/// Per group runs, finished, mean / std / min / max of SweepQuantities and the worst run with
+/// its reproduction command; the failed runs' messages.
+std::string SweepSummaryMarkdown(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                                 const SweepResult& result);
+/// The same as JSON: {"sweep", "description", "sweep_file", "base", "grid_keys",
+/// "monte_carlo_keys", "runs", "finished", "failed", "wall_time_s", "runs_per_second", "jobs",
+/// "groups": [{"point", "values", "label", "runs", "finished", "failed", "stats": {KEY: {"mean",
+/// "std", "min", "max"}}, "worst": {"index", "max_abs_e_xyz_mm", "overrides", "command"}}],
+/// "worst", "failures": [{"index", "message"}]}.
+std::string SweepSummaryJson(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                             const SweepResult& result);
+/// The sweep file as resolved: every key explicit, base as an absolute path, numbers in full
+/// precision; the command line's overrides as comments. LoadSweep of it gives the same runs.
+std::string ResolvedSweepYaml(const Sweep& sweep);
+
+}  // namespace handy::io

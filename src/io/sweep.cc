@@ -1,0 +1,953 @@
+#include "handy/io/sweep.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <system_error>
+#include <thread>
+
+#include "handy/common/error.h"
+#include "handy/io/builder.h"
+#include "handy/io/yaml_reader.h"
+
+namespace handy::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The small helpers below are those of src/io/study.cc (private there): a value as one-line
+// YAML, `set:` maps as overrides, folder-safe names, the staging folder.
+
+/// A YAML value as the text an override carries (flow style, one line).
+std::string FlowText(const YAML::Node& value) {
+  YAML::Emitter out;
+  out.SetMapFormat(YAML::Flow);
+  out.SetSeqFormat(YAML::Flow);
+  out << value;
+  return out.c_str();
+}
+
+/// The entries of a `set:` map as KEY=VALUE overrides.
+std::vector<std::string> SetOverrides(YamlReader& reader, const std::string& key) {
+  std::vector<std::string> overrides;
+  if (!reader.Has(key)) return overrides;
+  const YAML::Node set = reader.Get(key);
+  if (!set.IsMap()) {
+    throw reader.Expected(key, "a map of dotted keys to values (e.g. simulation.duration: 40)",
+                          set);
+  }
+  for (const auto& kv : set) {
+    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    if (k.empty() || k.find('=') != std::string::npos) {
+      throw reader.Error(key, "expected dotted keys such as controller.solution, got " +
+                                  DescribeNode(kv.first));
+    }
+    overrides.push_back(k + "=" + FlowText(kv.second));
+  }
+  return overrides;
+}
+
+bool IsFolderName(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name[0] == '.' || name[0] == '-') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
+           c == '+';
+  });
+}
+
+/// Key of a KEY=VALUE override.
+std::string OverrideKey(const std::string& kv) { return kv.substr(0, kv.find('=')); }
+
+/// Whether `key` (from an error) is the override key or lies under it.
+bool KeyUnder(const std::string& key, const std::string& override_key) {
+  if (key == override_key) return true;
+  if (key.size() <= override_key.size() || key.compare(0, override_key.size(), override_key))
+    return false;
+  const char next = key[override_key.size()];
+  return next == '.' || next == '[';
+}
+
+fs::path Normalized(const fs::path& dir) {
+  fs::path d = dir.lexically_normal();
+  if (d.filename().empty()) d = d.parent_path();
+  return d;
+}
+
+void WriteText(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+/// A grid or Monte Carlo key must be a dotted key that --set accepts.
+void CheckDottedKey(const YamlReader& r, const std::string& key) {
+  try {
+    ParseOverride(key + "=0");
+  } catch (const InputError&) {
+    throw r.Error(key, "expected a dotted scenario key such as trajectory.speed or "
+                       "initial.E_offset");
+  }
+  if (key.find(';') != std::string::npos) throw r.Error(key, "a key cannot hold ';'");
+}
+
+/// The number of a node (finite), or an error at `key` (of reader r) naming `what`.
+double FiniteNumber(const YamlReader& r, const std::string& key, const YAML::Node& n,
+                    const std::string& what) {
+  double x = 0.0;
+  bool ok = n.IsScalar() && n.Tag() != "!";
+  if (ok) {
+    try {
+      x = n.as<double>();
+    } catch (const YAML::Exception&) {
+      ok = false;
+    }
+  }
+  if (!ok || !std::isfinite(x)) throw r.Expected(key, what, n);
+  return x;
+}
+
+/// `KEY: [low, high]` of monte_carlo.uniform.
+SweepUniform ParseUniform(const YamlReader& u, const std::string& key, const YAML::Node& n) {
+  const std::string form =
+      "[low, high]: two numbers, or two lists of numbers of the same length for a vector key";
+  if (!n.IsSequence() || n.size() != 2) throw u.Expected(key, form, n);
+  SweepUniform p;
+  p.key = key;
+  const YAML::Node lo = n[0], hi = n[1];
+  if (lo.IsScalar() && hi.IsScalar()) {
+    p.low.push_back(FiniteNumber(u, key, lo, "a finite number as low bound (" + form + ")"));
+    p.high.push_back(FiniteNumber(u, key, hi, "a finite number as high bound (" + form + ")"));
+  } else if (lo.IsSequence() && hi.IsSequence()) {
+    if (lo.size() == 0 || lo.size() != hi.size()) {
+      throw u.Error(key, fmt::format("expected low and high bounds of the same length (one "
+                                     "number per component), got {} and {} numbers",
+                                     lo.size(), hi.size()));
+    }
+    p.is_list = true;
+    for (size_t j = 0; j < lo.size(); ++j) {
+      p.low.push_back(FiniteNumber(u, fmt::format("{}[0][{}]", key, j), lo[j], "a finite number"));
+      p.high.push_back(FiniteNumber(u, fmt::format("{}[1][{}]", key, j), hi[j], "a finite number"));
+    }
+  } else {
+    throw u.Expected(key, form + " (not a number and a list)", n);
+  }
+  for (size_t j = 0; j < p.low.size(); ++j) {
+    if (p.low[j] > p.high[j]) {
+      const std::string which = p.is_list ? fmt::format(" (component {})", j) : "";
+      throw u.Error(key, fmt::format("expected low <= high{}, got low {} > high {}", which,
+                                     p.low[j], p.high[j]));
+    }
+  }
+  return p;
+}
+
+/// a * b, or kMaxSweepRuns + 1 when it exceeds kMaxSweepRuns (no overflow).
+size_t CappedProduct(size_t a, size_t b) {
+  if (a != 0 && b > (kMaxSweepRuns + 1) / a) return kMaxSweepRuns + 1;
+  return std::min(a * b, kMaxSweepRuns + 1);
+}
+
+/// One line of YAML text for a drawn number or list: the shortest text that reads back to
+/// the same double (YamlNumber), so that the override reproduces the run bit for bit.
+std::string DrawText(const SweepUniform& u, const double* x) {
+  if (!u.is_list) return YamlNumber(x[0]).Scalar();
+  return FlowText(YamlList(x, static_cast<int>(u.low.size())));
+}
+
+/// The run's overrides with the Monte Carlo values replaced by all low (or all high) bounds.
+SweepRun AtBounds(const Sweep& sweep, const SweepRun& run, bool high) {
+  SweepRun r = run;
+  size_t u = 0;
+  for (size_t k = 0; k < r.overrides.size(); ++k) {
+    if (r.override_origins[k].rfind("monte_carlo.", 0) != 0) continue;
+    const SweepUniform& p = sweep.monte_carlo.uniform[u++];
+    r.overrides[k] = p.key + "=" + DrawText(p, high ? p.high.data() : p.low.data());
+  }
+  return r;
+}
+
+/// An InputError of a run's scenario as an error of the sweep file: the key of the grid,
+/// Monte Carlo or `set` entry whose override it is about (or "--set KEY" for the command
+/// line's), else the base scenario.
+InputError SweepInputError(const Sweep& sweep, const SweepRun& run, const InputError& e,
+                           const std::string& which) {
+  if (e.where() == "--set") {
+    for (size_t k = run.overrides.size(); k-- > 0;) {
+      const std::string okey = OverrideKey(run.overrides[k]);
+      if (!KeyUnder(e.key(), okey)) continue;
+      const std::string& origin = run.override_origins[k];
+      if (origin == "--set") return InputError("--set", e.key(), e.message() + " (" + which + ")");
+      const std::string key = origin == "set" ? "set." + okey : origin;
+      const std::string detail = e.key() != okey ? e.key() + ": " : "";
+      return InputError(sweep.file, key,
+                        fmt::format("{}{} ({}: --set {})", detail, e.message(), which,
+                                    run.overrides[k]));
+    }
+  }
+  return InputError(sweep.file, "base", fmt::format("{} ({})", e.what(), which));
+}
+
+void CheckRun(const Sweep& sweep, const SweepRun& run, const std::string& which) {
+  try {
+    const Scenario s = LoadScenario(sweep.base, run.overrides);
+    BuildScenario(s);  // design rules, vehicle checks: everything short of running
+  } catch (const InputError& e) {
+    throw SweepInputError(sweep, run, e, which);
+  } catch (const ConfigError& e) {
+    throw InputError(sweep.file, "base", fmt::format("{} ({})", e.what(), which));
+  }
+}
+
+std::string GridLabel(const Sweep& sweep, const SweepRun& run) {
+  if (sweep.grid.empty()) return "all runs";
+  std::string s;
+  for (size_t a = 0; a < sweep.grid.size(); ++a) {
+    s += (a ? ", " : "") + sweep.grid[a].key + "=" + sweep.grid[a].values[run.grid_choice[a]];
+  }
+  return s;
+}
+
+/// Single-quoted for a POSIX shell unless every character is safe as it is.
+std::string ShellQuote(const std::string& s) {
+  const bool safe = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) ||
+           std::string_view("_-./=+:,@%").find(c) != std::string_view::npos;
+  });
+  if (safe) return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// A CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break.
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string Join(const std::vector<std::string>& items, const std::string& sep) {
+  std::string s;
+  for (size_t i = 0; i < items.size(); ++i) s += (i ? sep : "") + items[i];
+  return s;
+}
+
+/// "12.34", or "1.23e+05" when large (a diverged run stays readable).
+std::string Num(double x, int decimals = 2) {
+  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
+  if (std::abs(x) >= 1e5) return fmt::format("{:.3g}", x);
+  return fmt::format("{:.{}f}", x, decimals);
+}
+
+/// The metrics.json numbers, in its order (src/io/run.cc, MetricsJson).
+struct MetricColumn {
+  const char* name;
+  double (*value)(const SweepRunOutcome&);
+};
+const std::vector<MetricColumn>& MetricColumns() {
+  static const std::vector<MetricColumn> columns = {
+      {"sim_time_s", [](const SweepRunOutcome& o) { return o.metrics.sim_time_s; }},
+      {"wall_time_s", [](const SweepRunOutcome& o) { return o.wall_time_s; }},
+      {"steps_per_second", [](const SweepRunOutcome& o) { return o.steps_per_second; }},
+      {"max_abs_e_x_m", [](const SweepRunOutcome& o) { return o.metrics.max_abs_e_x_m; }},
+      {"max_abs_e_y_m", [](const SweepRunOutcome& o) { return o.metrics.max_abs_e_y_m; }},
+      {"max_abs_e_z_m", [](const SweepRunOutcome& o) { return o.metrics.max_abs_e_z_m; }},
+      {"rms_e_x_m", [](const SweepRunOutcome& o) { return o.metrics.rms_e_x_m; }},
+      {"rms_e_y_m", [](const SweepRunOutcome& o) { return o.metrics.rms_e_y_m; }},
+      {"rms_e_z_m", [](const SweepRunOutcome& o) { return o.metrics.rms_e_z_m; }},
+      {"max_abs_e_psi_deg", [](const SweepRunOutcome& o) { return o.metrics.max_abs_e_psi_deg; }},
+      {"max_abs_phi_deg", [](const SweepRunOutcome& o) { return o.metrics.max_abs_phi_deg; }},
+      {"max_abs_theta_deg", [](const SweepRunOutcome& o) { return o.metrics.max_abs_theta_deg; }},
+      {"max_thruster_force_N",
+       [](const SweepRunOutcome& o) { return o.metrics.max_thruster_force_N; }},
+      {"thrust_effort_N2s", [](const SweepRunOutcome& o) { return o.metrics.thrust_effort_N2s; }},
+      {"final_e_x_m", [](const SweepRunOutcome& o) { return o.metrics.final_e_x_m; }},
+      {"final_e_y_m", [](const SweepRunOutcome& o) { return o.metrics.final_e_y_m; }},
+      {"final_e_z_m", [](const SweepRunOutcome& o) { return o.metrics.final_e_z_m; }},
+      {"final_e_psi_deg", [](const SweepRunOutcome& o) { return o.metrics.final_e_psi_deg; }},
+  };
+  return columns;
+}
+
+double PeakPositionErrorMm(const Metrics& m) {
+  return 1e3 * std::max({m.max_abs_e_x_m, m.max_abs_e_y_m, m.max_abs_e_z_m});
+}
+
+size_t FailedCount(const SweepResult& r) { return r.runs.size() - r.Finished(); }
+
+double RunsPerSecond(const SweepResult& r) {
+  return r.wall_time_s > 0.0 ? static_cast<double>(r.runs.size()) / r.wall_time_s : 0.0;
+}
+
+/// The worst run over every group, if any run finished.
+const SweepGroup* WorstGroup(const std::vector<SweepGroup>& groups, const SweepResult& result) {
+  const SweepGroup* worst = nullptr;
+  for (const SweepGroup& g : groups) {
+    if (!g.has_worst) continue;
+    if (!worst || PeakPositionErrorMm(result.runs[g.worst].metrics) >
+                      PeakPositionErrorMm(result.runs[worst->worst].metrics)) {
+      worst = &g;
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+std::vector<std::string> SweepUniform::Columns() const {
+  if (!is_list) return {key};
+  std::vector<std::string> c;
+  for (size_t j = 0; j < low.size(); ++j) c.push_back(fmt::format("{}[{}]", key, j));
+  return c;
+}
+
+size_t SweepMonteCarlo::Components() const {
+  size_t n = 0;
+  for (const SweepUniform& u : uniform) n += u.low.size();
+  return n;
+}
+
+size_t Sweep::GridPoints() const {
+  size_t n = 1;
+  for (const SweepGridAxis& a : grid) n = CappedProduct(n, a.values.size());
+  return n;
+}
+
+size_t Sweep::SamplesPerPoint() const {
+  return monte_carlo.samples == 0 ? 1 : monte_carlo.samples;
+}
+
+std::vector<std::string> SweepRun::ReproducingOverrides() const {
+  std::vector<std::string> out;
+  for (size_t k = 0; k < overrides.size(); ++k)
+    if (override_origins[k] != "name") out.push_back(overrides[k]);
+  return out;
+}
+
+size_t SweepResult::Finished() const {
+  return static_cast<size_t>(
+      std::count_if(runs.begin(), runs.end(), [](const SweepRunOutcome& o) { return o.finished(); }));
+}
+
+Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_overrides) {
+  const YAML::Node root = LoadYamlFile(path);
+  auto source = std::make_shared<YamlSource>();
+  source->file = path;
+  YamlReader r(root, source);
+  Sweep sweep;
+  sweep.file = path;
+  sweep.name = r.String("name");
+  if (!IsFolderName(sweep.name)) {
+    throw r.Error("name", "expected a name usable as a folder name (letters, digits, _ - . +; "
+                          "at most 64), got '" + sweep.name + "'");
+  }
+  sweep.description = r.String("description", "");
+  const fs::path dir = fs::path(path).parent_path();
+  const std::string base = r.String("base");
+  sweep.base = fs::path(base).is_absolute() ? fs::path(base).lexically_normal().string()
+                                            : (dir / base).lexically_normal().string();
+  if (!fs::is_regular_file(sweep.base)) throw r.Error("base", "no such scenario file: " + sweep.base);
+  sweep.set = SetOverrides(r, "set");
+  for (const std::string& kv : sweep.set) {
+    if (kv.find(';') != std::string::npos) {
+      throw r.Error("set." + OverrideKey(kv), "a value cannot hold ';' (the separator of the "
+                                              "overrides column of runs.csv)");
+    }
+  }
+
+  if (r.Has("grid")) {
+    YamlReader g = r.Map("grid");
+    for (const auto& kv : g.node()) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      if (key.empty()) throw g.Error("", "expected dotted keys, got " + DescribeNode(kv.first));
+      CheckDottedKey(g, key);
+      const YAML::Node values = g.Get(key);
+      if (!values.IsSequence() || values.size() == 0) {
+        throw g.Expected(key, "a non-empty list of values", values);
+      }
+      SweepGridAxis axis;
+      axis.key = key;
+      // One column per component when every value is a list of numbers of the same length.
+      size_t components = 0;
+      bool numeric_lists = true;
+      for (size_t v = 0; v < values.size(); ++v) {
+        const YAML::Node value = values[v];
+        const std::string text = FlowText(value);
+        if (text.find(';') != std::string::npos) {
+          throw g.Error(fmt::format("{}[{}]", key, v),
+                        "a value cannot hold ';' (the separator of the overrides column)");
+        }
+        if (std::find(axis.values.begin(), axis.values.end(), text) != axis.values.end()) {
+          throw g.Error(fmt::format("{}[{}]", key, v), "duplicate value " + text);
+        }
+        axis.values.push_back(text);
+        bool numbers = value.IsSequence() && value.size() > 0 &&
+                       (components == 0 || value.size() == components);
+        for (size_t j = 0; numbers && j < value.size(); ++j) {
+          numbers = value[j].IsScalar() && value[j].Tag() != "!";
+          try {
+            if (numbers) (void)value[j].as<double>();
+          } catch (const YAML::Exception&) {
+            numbers = false;
+          }
+        }
+        numeric_lists = numeric_lists && numbers;
+        if (numbers) components = value.size();
+      }
+      if (numeric_lists) {
+        for (size_t j = 0; j < components; ++j) axis.columns.push_back(fmt::format("{}[{}]", key, j));
+        for (size_t v = 0; v < values.size(); ++v) {
+          std::vector<std::string> row;
+          for (size_t j = 0; j < components; ++j) row.push_back(values[v][j].Scalar());
+          axis.cells.push_back(std::move(row));
+        }
+      } else {
+        axis.columns.push_back(key);
+        for (const std::string& text : axis.values) axis.cells.push_back({text});
+      }
+      sweep.grid.push_back(std::move(axis));
+    }
+    g.Done();
+  }
+
+  if (auto mc = r.OptionalMap("monte_carlo")) {
+    if (!mc->Has("samples")) throw mc->Error("samples", "missing required key (an integer >= 1)");
+    sweep.monte_carlo.samples = static_cast<size_t>(mc->Integer("samples", 1, 1));
+    if (mc->Has("seed")) {
+      const YAML::Node n = mc->Get("seed");
+      bool ok = n.IsScalar() && n.Tag() != "!";
+      if (ok) {
+        try {
+          sweep.monte_carlo.seed = n.as<uint64_t>();
+        } catch (const YAML::Exception&) {
+          ok = false;
+        }
+      }
+      if (!ok) throw mc->Expected("seed", "an integer >= 0 (at most 2^64 - 1)", n);
+    }
+    YamlReader u = mc->Map("uniform");
+    for (const auto& kv : u.node()) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      if (key.empty()) throw u.Error("", "expected dotted keys, got " + DescribeNode(kv.first));
+      CheckDottedKey(u, key);
+      for (const SweepGridAxis& a : sweep.grid) {
+        if (KeyUnder(key, a.key) || KeyUnder(a.key, key)) {
+          throw u.Error(key, "also swept by grid." + a.key + " (a key is either on the grid or "
+                             "drawn, not both)");
+        }
+      }
+      sweep.monte_carlo.uniform.push_back(ParseUniform(u, key, u.Get(key)));
+    }
+    if (sweep.monte_carlo.uniform.empty()) {
+      throw u.Error("", "expected at least one KEY: [low, high] to draw");
+    }
+    u.Done();
+    mc->Done();
+  }
+  r.Done();
+
+  if (sweep.grid.empty() && sweep.monte_carlo.samples == 0) {
+    throw r.Error("grid", "expected a grid of values or a monte_carlo section (or both); the "
+                          "sweep has neither");
+  }
+  const size_t total = CappedProduct(sweep.GridPoints(), sweep.SamplesPerPoint());
+  if (total > kMaxSweepRuns) {
+    throw r.Error(sweep.monte_carlo.samples ? "monte_carlo.samples" : "grid",
+                  fmt::format("the sweep expands to more than {} runs (grid points times "
+                              "samples); split it",
+                              kMaxSweepRuns));
+  }
+  sweep.cli_overrides = cli_overrides;
+  return sweep;
+}
+
+std::vector<double> SweepDraws(const SweepMonteCarlo& mc, size_t index) {
+  std::vector<double> x;
+  if (mc.samples == 0) return x;
+  // A generator per run, seeded with the seed and the run index only (32-bit halves through
+  // std::seed_seq), so that a run's draws do not depend on the other runs or on the threads.
+  const uint64_t i = index;
+  std::seed_seq seq{static_cast<uint32_t>(mc.seed), static_cast<uint32_t>(mc.seed >> 32),
+                    static_cast<uint32_t>(i), static_cast<uint32_t>(i >> 32)};
+  std::mt19937_64 gen(seq);
+  x.reserve(mc.Components());
+  for (const SweepUniform& u : mc.uniform) {
+    for (size_t j = 0; j < u.low.size(); ++j) {
+      std::uniform_real_distribution<double> d(u.low[j], u.high[j]);
+      x.push_back(d(gen));
+    }
+  }
+  return x;
+}
+
+std::vector<SweepRun> ExpandSweep(const Sweep& sweep) {
+  const size_t n = sweep.RunCount();
+  if (n > kMaxSweepRuns) throw std::invalid_argument("ExpandSweep: too many runs");
+  const size_t samples = sweep.SamplesPerPoint();
+  std::vector<SweepRun> runs(n);
+  for (size_t i = 0; i < n; ++i) {
+    SweepRun& run = runs[i];
+    run.index = i;
+    run.point = i / samples;
+    run.sample = i % samples;
+    // The grid point's value of each key: mixed radix, the last key fastest.
+    run.grid_choice.assign(sweep.grid.size(), 0);
+    size_t p = run.point;
+    for (size_t a = sweep.grid.size(); a-- > 0;) {
+      run.grid_choice[a] = p % sweep.grid[a].values.size();
+      p /= sweep.grid[a].values.size();
+    }
+    run.draws = SweepDraws(sweep.monte_carlo, i);
+
+    auto add = [&run](std::string kv, std::string origin) {
+      run.overrides.push_back(std::move(kv));
+      run.override_origins.push_back(std::move(origin));
+    };
+    add("name=" + FlowText(YAML::Node(fmt::format("{}-{}", sweep.name, i))), "name");
+    for (const std::string& kv : sweep.set) add(kv, "set");
+    for (size_t a = 0; a < sweep.grid.size(); ++a) {
+      const SweepGridAxis& axis = sweep.grid[a];
+      add(axis.key + "=" + axis.values[run.grid_choice[a]], "grid." + axis.key);
+    }
+    size_t at = 0;
+    for (const SweepUniform& u : sweep.monte_carlo.uniform) {
+      add(u.key + "=" + DrawText(u, run.draws.data() + at), "monte_carlo.uniform." + u.key);
+      at += u.low.size();
+    }
+    for (const std::string& kv : sweep.cli_overrides) add(kv, "--set");
+  }
+  return runs;
+}
+
+void ValidateSweep(const Sweep& sweep, const std::vector<SweepRun>& runs) {
+  if (runs.size() != sweep.RunCount()) {
+    throw std::invalid_argument("ValidateSweep: the runs of ExpandSweep(sweep) expected");
+  }
+  // The bounds first: a bad bound is reported as such, whatever the first draws are.
+  if (sweep.monte_carlo.samples > 0) {
+    CheckRun(sweep, AtBounds(sweep, runs[0], false), "every Monte Carlo key at its low bound");
+    CheckRun(sweep, AtBounds(sweep, runs[0], true), "every Monte Carlo key at its high bound");
+  }
+  const size_t samples = sweep.SamplesPerPoint();
+  const size_t points = sweep.GridPoints();
+  for (size_t p = 0; p < points; ++p) {
+    const SweepRun& run = runs[p * samples];
+    CheckRun(sweep, run,
+             sweep.grid.empty() ? fmt::format("run {}", run.index)
+                                : fmt::format("grid point {} of {}, {}, run {}", p + 1, points,
+                                              GridLabel(sweep, run), run.index));
+  }
+}
+
+SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                     const fs::path& out_dir_in, const SweepOptions& options) {
+  if (runs.size() != sweep.RunCount()) {
+    throw std::invalid_argument("RunSweep: the runs of ExpandSweep(sweep) expected");
+  }
+  const fs::path out_dir = Normalized(out_dir_in);
+  CheckOutputFolder(out_dir, options.force);  // refuse before the runs, not after
+  const auto start = std::chrono::steady_clock::now();
+
+  // Everything goes into a staging folder beside out_dir that replaces it at the end (as
+  // RunStudy does), so that an error leaves no half-written output.
+  fs::path parent = out_dir.parent_path();
+  if (parent.empty()) parent = ".";
+  fs::create_directories(parent);
+  const std::string tag = std::to_string(::getpid());
+  const fs::path staging = parent / ("." + out_dir.filename().string() + ".partial-" + tag);
+  fs::remove_all(staging);
+  fs::create_directory(staging);
+  struct StagingGuard {
+    fs::path path;
+    bool released = false;
+    ~StagingGuard() {
+      std::error_code ec;
+      if (!released) fs::remove_all(path, ec);
+    }
+  } guard{staging};
+
+  SweepResult result;
+  result.out_dir = out_dir;
+  result.runs.resize(runs.size());
+  std::mutex progress_mutex;
+  size_t done = 0;
+
+  // Each run loads and builds its own scenario, model, controller and simulator: runs share
+  // nothing mutable, and a run's outcome does not depend on which thread ran it.
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i = next++; i < runs.size(); i = next++) {
+      SweepRunOutcome& o = result.runs[i];
+      try {
+        const Scenario scenario = LoadScenario(sweep.base, runs[i].overrides);
+        RunResult r = RunScenario(scenario);
+        o.metrics = r.metrics;
+        r.samples.clear();  // the timeseries is not kept: free it now
+        r.samples.shrink_to_fit();
+        o.simulated = true;
+        o.status = r.status;
+        o.message = r.message;
+        o.solution = r.solution;
+        o.wall_time_s = r.wall_time_s;
+        o.steps_per_second = r.steps_per_second;
+      } catch (const std::exception& e) {
+        o.message = e.what();
+      } catch (...) {
+        o.message = "unknown error";
+      }
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(++done, runs.size(),
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                             .count());
+      }
+    }
+  };
+  const size_t jobs = std::clamp<size_t>(static_cast<size_t>(std::max(options.jobs, 1)), 1,
+                                         std::max<size_t>(runs.size(), 1));
+  result.jobs = static_cast<int>(jobs);
+  std::vector<std::thread> threads;
+  for (size_t j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  WriteText(staging / "runs.csv", RunsCsv(sweep, runs, result));
+  WriteText(staging / "summary.md", SweepSummaryMarkdown(sweep, runs, result));
+  WriteText(staging / "summary.json", SweepSummaryJson(sweep, runs, result));
+  WriteText(staging / "sweep.yaml", ResolvedSweepYaml(sweep));
+
+  // Replace the output folder only now that the new one is complete.
+  if (fs::exists(out_dir)) {
+    const fs::path old = parent / ("." + out_dir.filename().string() + ".old-" + tag);
+    fs::remove_all(old);
+    fs::rename(out_dir, old);
+    fs::rename(staging, out_dir);
+    guard.released = true;
+    fs::remove_all(old);
+  } else {
+    fs::rename(staging, out_dir);
+    guard.released = true;
+  }
+  return result;
+}
+
+const std::vector<SweepQuantity>& SweepQuantities() {
+  static const std::vector<SweepQuantity> q = {
+      {"max_abs_e_x_mm", "peak e_x [mm]", [](const Metrics& m) { return 1e3 * m.max_abs_e_x_m; }},
+      {"max_abs_e_y_mm", "peak e_y [mm]", [](const Metrics& m) { return 1e3 * m.max_abs_e_y_m; }},
+      {"max_abs_e_z_mm", "peak e_z [mm]", [](const Metrics& m) { return 1e3 * m.max_abs_e_z_m; }},
+      {"max_abs_e_xyz_mm", "peak position error (largest of x, y, z) [mm]",
+       [](const Metrics& m) { return PeakPositionErrorMm(m); }},
+      {"max_abs_e_psi_deg", "peak yaw error [deg]",
+       [](const Metrics& m) { return m.max_abs_e_psi_deg; }},
+      {"max_abs_phi_deg", "peak roll [deg]", [](const Metrics& m) { return m.max_abs_phi_deg; }},
+      {"max_thruster_force_N", "peak thrust [N]",
+       [](const Metrics& m) { return m.max_thruster_force_N; }},
+  };
+  return q;
+}
+
+std::vector<SweepGroup> SummarizeSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                                       const SweepResult& result) {
+  const size_t samples = sweep.SamplesPerPoint();
+  const std::vector<SweepQuantity>& quantities = SweepQuantities();
+  std::vector<SweepGroup> groups;
+  for (size_t p = 0; p * samples < runs.size(); ++p) {
+    SweepGroup g;
+    g.point = p;
+    g.label = GridLabel(sweep, runs[p * samples]);
+    std::vector<size_t> finished;
+    for (size_t i = p * samples; i < (p + 1) * samples && i < runs.size(); ++i) {
+      ++g.runs;
+      if (result.runs[i].finished()) finished.push_back(i);
+    }
+    g.finished = finished.size();
+    for (const SweepQuantity& q : quantities) {
+      SweepStat s;
+      s.count = finished.size();
+      if (s.count > 0) {
+        double sum = 0.0;
+        s.min = std::numeric_limits<double>::infinity();
+        s.max = -std::numeric_limits<double>::infinity();
+        for (size_t i : finished) {
+          const double x = q.value(result.runs[i].metrics);
+          sum += x;
+          s.min = std::min(s.min, x);
+          s.max = std::max(s.max, x);
+        }
+        s.mean = sum / static_cast<double>(s.count);
+        if (s.count > 1) {
+          double ss = 0.0;
+          for (size_t i : finished) {
+            const double d = q.value(result.runs[i].metrics) - s.mean;
+            ss += d * d;
+          }
+          s.stddev = std::sqrt(ss / static_cast<double>(s.count - 1));
+        }
+      }
+      g.stats.push_back(s);
+    }
+    for (size_t i : finished) {
+      if (!g.has_worst || PeakPositionErrorMm(result.runs[i].metrics) >
+                              PeakPositionErrorMm(result.runs[g.worst].metrics)) {
+        g.worst = i;
+        g.has_worst = true;
+      }
+    }
+    groups.push_back(std::move(g));
+  }
+  return groups;
+}
+
+std::string ReproduceCommand(const Sweep& sweep, const SweepRun& run) {
+  std::string cmd = "handy run " + ShellQuote(sweep.base);
+  for (const std::string& kv : run.ReproducingOverrides()) cmd += " --set " + ShellQuote(kv);
+  return cmd + " --out " + ShellQuote(fmt::format("out/{}-{}", sweep.name, run.index));
+}
+
+std::string RunsCsv(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                    const SweepResult& result) {
+  std::vector<std::string> header = {"index"};
+  for (const SweepGridAxis& a : sweep.grid)
+    for (const std::string& c : a.columns) header.push_back(c);
+  for (const SweepUniform& u : sweep.monte_carlo.uniform)
+    for (const std::string& c : u.Columns()) header.push_back(c);
+  header.insert(header.end(), {"status", "message", "steps"});
+  for (const MetricColumn& m : MetricColumns()) header.push_back(m.name);
+  header.push_back("overrides");
+  std::string csv;
+  for (size_t k = 0; k < header.size(); ++k) csv += (k ? "," : "") + CsvField(header[k]);
+  csv += "\n";
+
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const SweepRun& run = runs[i];
+    const SweepRunOutcome& o = result.runs[i];
+    auto out = std::back_inserter(csv);
+    fmt::format_to(out, "{}", run.index);
+    for (size_t a = 0; a < sweep.grid.size(); ++a)
+      for (const std::string& cell : sweep.grid[a].cells[run.grid_choice[a]])
+        fmt::format_to(out, ",{}", CsvField(cell));
+    for (double x : run.draws) fmt::format_to(out, ",{}", x);  // shortest round-trip text
+    fmt::format_to(out, ",{},{}", o.finished() ? "finished" : "failed", CsvField(o.message));
+    if (o.simulated) {
+      fmt::format_to(out, ",{}", o.metrics.steps);
+      for (const MetricColumn& m : MetricColumns()) fmt::format_to(out, ",{}", m.value(o));
+    } else {
+      csv += std::string(MetricColumns().size() + 1, ',');
+    }
+    fmt::format_to(std::back_inserter(csv), ",{}\n",
+                   CsvField(Join(run.ReproducingOverrides(), ";")));
+  }
+  return csv;
+}
+
+std::string SweepSummaryMarkdown(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                                 const SweepResult& result) {
+  const std::vector<SweepGroup> groups = SummarizeSweep(sweep, runs, result);
+  const std::vector<SweepQuantity>& quantities = SweepQuantities();
+  std::string md = fmt::format("# Sweep {}\n\n", sweep.name);
+  if (!sweep.description.empty()) md += sweep.description + "\n\n";
+  md += fmt::format(
+      "Sweep file `{}`, base scenario `{}`: {} grid point{} x {} sample{} = {} runs, {} "
+      "finished, {} failed; {:.1f} s with {} job{} ({:.2f} runs/s).\n\n",
+      sweep.file, sweep.base, sweep.GridPoints(), sweep.GridPoints() == 1 ? "" : "s",
+      sweep.SamplesPerPoint(), sweep.SamplesPerPoint() == 1 ? "" : "s", runs.size(),
+      result.Finished(), FailedCount(result), result.wall_time_s, result.jobs,
+      result.jobs == 1 ? "" : "s", RunsPerSecond(result));
+  if (!sweep.cli_overrides.empty()) {
+    md += "Command-line overrides (every run, applied last): ";
+    for (size_t k = 0; k < sweep.cli_overrides.size(); ++k)
+      md += fmt::format("{}`{}`", k ? ", " : "", sweep.cli_overrides[k]);
+    md += ".\n\n";
+  }
+  md += "Each number is a peak over one run: errors of the tracking point E (e = eta_d - "
+        "eta_E), the position error being the largest of the x, y and z peaks; roll is the "
+        "vehicle's attitude. Mean, standard deviation (sample, n - 1), min and max are taken "
+        "over the finished runs of each group; `runs.csv` has every run.\n\n";
+  const size_t xyz = 3, thrust = 6;  // indices in SweepQuantities()
+  md += "| group | runs | finished | peak position error [mm] mean | std | max | peak thrust [N] "
+        "mean | std | max | worst run |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const SweepGroup& g : groups) {
+    const SweepStat& e = g.stats[xyz];
+    const SweepStat& t = g.stats[thrust];
+    if (g.finished == 0) {
+      md += fmt::format("| {} | {} | 0 | - | - | - | - | - | - | - |\n", g.label, g.runs);
+      continue;
+    }
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", g.label, g.runs,
+                      g.finished, Num(e.mean), Num(e.stddev), Num(e.max), Num(t.mean),
+                      Num(t.stddev), Num(t.max), g.worst);
+  }
+  for (const SweepGroup& g : groups) {
+    md += fmt::format("\n## {}\n\n{} runs, {} finished.\n\n", g.label, g.runs, g.finished);
+    if (g.finished == 0) continue;
+    md += "| quantity | mean | std | min | max |\n|---|---:|---:|---:|---:|\n";
+    for (size_t k = 0; k < quantities.size(); ++k) {
+      const SweepStat& s = g.stats[k];
+      md += fmt::format("| {} | {} | {} | {} | {} |\n", quantities[k].label, Num(s.mean),
+                        Num(s.stddev), Num(s.min), Num(s.max));
+    }
+    md += fmt::format("\nWorst run: {} (peak position error {} mm):\n\n    {}\n", g.worst,
+                      Num(PeakPositionErrorMm(result.runs[g.worst].metrics)),
+                      ReproduceCommand(sweep, runs[g.worst]));
+  }
+  if (const SweepGroup* w = WorstGroup(groups, result); w && groups.size() > 1) {
+    md += fmt::format("\n## Worst run of the sweep\n\nRun {} ({}), peak position error {} mm:\n\n"
+                      "    {}\n",
+                      w->worst, w->label, Num(PeakPositionErrorMm(result.runs[w->worst].metrics)),
+                      ReproduceCommand(sweep, runs[w->worst]));
+  }
+  if (FailedCount(result) > 0) {
+    constexpr size_t kListed = 50;
+    md += fmt::format("\n## Failed runs\n\n{} run{} failed{}:\n\n", FailedCount(result),
+                      FailedCount(result) == 1 ? "" : "s",
+                      FailedCount(result) > kListed ? fmt::format(" (the first {} below; "
+                                                                  "runs.csv has them all)",
+                                                                  kListed)
+                                                    : "");
+    size_t listed = 0;
+    for (size_t i = 0; i < runs.size() && listed < kListed; ++i) {
+      if (result.runs[i].finished()) continue;
+      ++listed;
+      md += fmt::format("- run {} ({}): {}\n", i, GridLabel(sweep, runs[i]),
+                        result.runs[i].message.empty() ? "(no message)" : result.runs[i].message);
+    }
+  }
+  return md;
+}
+
+std::string SweepSummaryJson(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                             const SweepResult& result) {
+  using Json = nlohmann::ordered_json;
+  const std::vector<SweepGroup> groups = SummarizeSweep(sweep, runs, result);
+  const std::vector<SweepQuantity>& quantities = SweepQuantities();
+  auto worst_json = [&](size_t i) {
+    Json w;
+    w["index"] = i;
+    w["max_abs_e_xyz_mm"] = PeakPositionErrorMm(result.runs[i].metrics);
+    w["overrides"] = runs[i].ReproducingOverrides();
+    w["command"] = ReproduceCommand(sweep, runs[i]);
+    return w;
+  };
+  Json j;
+  j["sweep"] = sweep.name;
+  j["description"] = sweep.description;
+  j["sweep_file"] = sweep.file;
+  j["base"] = sweep.base;
+  j["grid_keys"] = Json::array();
+  for (const SweepGridAxis& a : sweep.grid) j["grid_keys"].push_back(a.key);
+  j["monte_carlo_keys"] = Json::array();
+  for (const SweepUniform& u : sweep.monte_carlo.uniform) j["monte_carlo_keys"].push_back(u.key);
+  j["samples_per_point"] = sweep.SamplesPerPoint();
+  j["cli_overrides"] = sweep.cli_overrides;
+  j["runs"] = runs.size();
+  j["finished"] = result.Finished();
+  j["failed"] = FailedCount(result);
+  j["wall_time_s"] = result.wall_time_s;
+  j["runs_per_second"] = RunsPerSecond(result);
+  j["jobs"] = result.jobs;
+  j["groups"] = Json::array();
+  for (const SweepGroup& g : groups) {
+    Json gj;
+    gj["point"] = g.point;
+    gj["values"] = Json::object();
+    const SweepRun& first = runs[g.point * sweep.SamplesPerPoint()];
+    for (size_t a = 0; a < sweep.grid.size(); ++a)
+      gj["values"][sweep.grid[a].key] = sweep.grid[a].values[first.grid_choice[a]];
+    gj["label"] = g.label;
+    gj["runs"] = g.runs;
+    gj["finished"] = g.finished;
+    gj["failed"] = g.runs - g.finished;
+    gj["stats"] = Json::object();
+    for (size_t k = 0; k < quantities.size(); ++k) {
+      const SweepStat& s = g.stats[k];
+      Json sj;
+      if (s.count == 0) {
+        sj["mean"] = sj["std"] = sj["min"] = sj["max"] = nullptr;
+      } else {
+        sj["mean"] = s.mean;
+        sj["std"] = s.stddev;
+        sj["min"] = s.min;
+        sj["max"] = s.max;
+      }
+      gj["stats"][quantities[k].key] = std::move(sj);
+    }
+    gj["worst"] = g.has_worst ? worst_json(g.worst) : Json();
+    j["groups"].push_back(std::move(gj));
+  }
+  const SweepGroup* w = WorstGroup(groups, result);
+  j["worst"] = w ? worst_json(w->worst) : Json();
+  j["failures"] = Json::array();
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (result.runs[i].finished()) continue;
+    j["failures"].push_back({{"index", i}, {"message", result.runs[i].message}});
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string ResolvedSweepYaml(const Sweep& sweep) {
+  YAML::Node n(YAML::NodeType::Map);
+  n["name"] = sweep.name;
+  n["description"] = sweep.description;
+  n["base"] = fs::absolute(sweep.base).lexically_normal().string();
+  YAML::Node set(YAML::NodeType::Map);
+  for (const std::string& kv : sweep.set) {
+    const Override o = ParseOverride(kv);
+    set[o.key] = YAML::Load(o.value);
+  }
+  n["set"] = set;
+  YAML::Node grid(YAML::NodeType::Map);
+  for (const SweepGridAxis& a : sweep.grid) {
+    YAML::Node values(YAML::NodeType::Sequence);
+    for (const std::string& v : a.values) values.push_back(YAML::Load(v));
+    values.SetStyle(YAML::EmitterStyle::Flow);
+    grid[a.key] = values;
+  }
+  n["grid"] = grid;
+  std::string header = "# Resolved sweep (every key explicit) of " + sweep.file + ".\n";
+  if (sweep.monte_carlo.samples > 0) {
+    YAML::Node mc(YAML::NodeType::Map);
+    mc["samples"] = sweep.monte_carlo.samples;
+    mc["seed"] = sweep.monte_carlo.seed;
+    YAML::Node uniform(YAML::NodeType::Map);
+    for (const SweepUniform& u : sweep.monte_carlo.uniform) {
+      YAML::Node bounds(YAML::NodeType::Sequence);
+      if (u.is_list) {
+        bounds.push_back(YamlList(u.low.data(), static_cast<int>(u.low.size())));
+        bounds.push_back(YamlList(u.high.data(), static_cast<int>(u.high.size())));
+      } else {
+        bounds.push_back(YamlNumber(u.low[0]));
+        bounds.push_back(YamlNumber(u.high[0]));
+      }
+      bounds.SetStyle(YAML::EmitterStyle::Flow);
+      uniform[u.key] = bounds;
+    }
+    mc["uniform"] = uniform;
+    n["monte_carlo"] = mc;
+  } else {
+    header += "# No monte_carlo: one run per grid point.\n";
+  }
+  for (const std::string& kv : sweep.cli_overrides)
+    header += "# Command-line override (every run, after the grid and the draws): --set " + kv + "\n";
+  return header + EmitYaml(n);
+}
+
+}  // namespace handy::io
