@@ -1,9 +1,6 @@
 // handy compare: run a study file (several runs of one task), write each run folder, the
 // comparison table and the figures. The logic is in src/io/study.cc; this file translates
 // options, prints progress and calls the plotting script.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -28,53 +25,6 @@ struct CompareOptions {
   bool no_plots = false;
   bool quiet = false;
 };
-
-/// scripts/plot_study.py: $HANDY_PLOT_SCRIPT, else beside the executable's source tree
-/// (build folders sit one or two levels below the repository), else under the current folder.
-std::string FindPlotScript() {
-  if (const char* env = std::getenv("HANDY_PLOT_SCRIPT"); env && *env) return env;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  std::vector<fs::path> candidates;
-  if (!ec) {
-    for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path();
-         dir = dir.parent_path()) {
-      candidates.push_back(dir / "scripts" / "plot_study.py");
-      if (candidates.size() >= 4) break;
-    }
-  }
-  candidates.push_back(fs::current_path(ec) / "scripts" / "plot_study.py");
-  for (const auto& c : candidates)
-    if (fs::is_regular_file(c, ec)) return c.string();
-  return "";
-}
-
-/// The Python with numpy and matplotlib: $HANDY_PYTHON, else Debian's /usr/bin/python3.
-std::string PythonInterpreter() {
-  if (const char* env = std::getenv("HANDY_PYTHON"); env && *env) return env;
-  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
-/// Runs PYTHON SCRIPT OUT_DIR (no shell: paths with spaces or quotes are safe); its file list
-/// on stdout goes to /dev/null, its errors to our stderr. Returns its exit status.
-int RunPlotScript(const std::string& python, const std::string& script, const fs::path& out) {
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    if (std::freopen("/dev/null", "w", stdout) == nullptr) ::_exit(127);
-    const std::string out_text = out.string();
-    ::execl(python.c_str(), python.c_str(), script.c_str(), out_text.c_str(),
-            static_cast<char*>(nullptr));
-    ::execlp(python.c_str(), python.c_str(), script.c_str(), out_text.c_str(),
-             static_cast<char*>(nullptr));
-    std::fprintf(stderr, "handy: error: cannot start %s\n", python.c_str());
-    ::_exit(127);
-  }
-  int status = 0;
-  if (::waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 void PrintTable(const io::StudyResult& r) {
   std::printf("%-12s %-26s %9s %9s %9s %9s %9s %9s %9s\n", "run", "status", "e_x [mm]",
@@ -119,12 +69,12 @@ int Compare(const CompareOptions& o) {
                    (r.message.empty() ? "" : ": " + r.message));
   }
   if (!o.no_plots) {
-    const std::string script = FindPlotScript();
+    const std::string script = FindScript("plot_study.py", "HANDY_PLOT_SCRIPT");
     if (script.empty()) {
       PrintError("scripts/plot_study.py not found (set HANDY_PLOT_SCRIPT); no figures");
       return code == kExitOk ? kExitFailure : code;
     }
-    const int plot = RunPlotScript(PythonInterpreter(), script, out);
+    const int plot = RunPlotScript(PythonInterpreter(), script, out.string());
     if (plot != 0) {
       PrintError("the plotting script failed (exit " + std::to_string(plot) + "): " + script);
       return code == kExitOk ? kExitFailure : code;

@@ -2,10 +2,7 @@
 // Carlo draws), write the table of their metrics (runs.csv), the statistics per grid point
 // (summary.md, summary.json), the resolved sweep (sweep.yaml) and the figure. The logic is in
 // src/io/sweep.cc; this file translates options, prints progress and calls the plotting
-// script. FindScript and RunPlotScript are those of app/cmd_compare.cc (private there).
-#include <sys/wait.h>
-#include <unistd.h>
-
+// script (app/command.h).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,53 +28,6 @@ struct SweepCommandOptions {
   bool no_plots = false;
   bool quiet = false;
 };
-
-/// scripts/<name>: $HANDY_SWEEP_PLOT_SCRIPT, else beside the executable's source tree (build
-/// folders sit one or two levels below the repository), else under the current folder.
-std::string FindScript(const std::string& name) {
-  if (const char* env = std::getenv("HANDY_SWEEP_PLOT_SCRIPT"); env && *env) return env;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  std::vector<fs::path> candidates;
-  if (!ec) {
-    for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path();
-         dir = dir.parent_path()) {
-      candidates.push_back(dir / "scripts" / name);
-      if (candidates.size() >= 4) break;
-    }
-  }
-  candidates.push_back(fs::current_path(ec) / "scripts" / name);
-  for (const auto& c : candidates)
-    if (fs::is_regular_file(c, ec)) return c.string();
-  return "";
-}
-
-/// The Python with numpy and matplotlib: $HANDY_PYTHON, else Debian's /usr/bin/python3.
-std::string PythonInterpreter() {
-  if (const char* env = std::getenv("HANDY_PYTHON"); env && *env) return env;
-  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
-/// Runs PYTHON SCRIPT OUT_DIR (no shell); its file list on stdout goes to /dev/null, its
-/// errors to our stderr. Returns its exit status.
-int RunPlotScript(const std::string& python, const std::string& script, const fs::path& out) {
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    if (std::freopen("/dev/null", "w", stdout) == nullptr) ::_exit(127);
-    const std::string out_text = out.string();
-    ::execl(python.c_str(), python.c_str(), script.c_str(), out_text.c_str(),
-            static_cast<char*>(nullptr));
-    ::execlp(python.c_str(), python.c_str(), script.c_str(), out_text.c_str(),
-             static_cast<char*>(nullptr));
-    std::fprintf(stderr, "handy: error: cannot start %s\n", python.c_str());
-    ::_exit(127);
-  }
-  int status = 0;
-  if (::waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 /// "12.3 s", "4 min 05 s", "1 h 02 min".
 std::string Duration(double s) {
@@ -198,12 +148,12 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   std::printf("table: %s, %s and %s\n", (out / "runs.csv").c_str(), (out / "summary.md").c_str(),
               (out / "summary.json").c_str());
   if (!o.no_plots) {
-    const std::string script = FindScript("plot_sweep.py");
+    const std::string script = FindScript("plot_sweep.py", "HANDY_SWEEP_PLOT_SCRIPT");
     if (script.empty()) {
       PrintError("scripts/plot_sweep.py not found (set HANDY_SWEEP_PLOT_SCRIPT); no figure");
       return kExitFailure;
     }
-    const int plot = RunPlotScript(PythonInterpreter(), script, out);
+    const int plot = RunPlotScript(PythonInterpreter(), script, out.string());
     if (plot != 0) {
       PrintError("the plotting script failed (exit " + std::to_string(plot) + "): " + script +
                  "; the tables are written, rerun it or use --no-plots");

@@ -52,6 +52,16 @@ class CommandSet {
   std::vector<std::pair<CLI::App*, CommandAction>> commands_;
 };
 
+/// scripts/<name> (a plotting script): $<env_var> when set, else beside the executable's source
+/// tree (build folders sit one or two levels below the repository), else under the current
+/// folder; empty when not found.
+std::string FindScript(const std::string& name, const char* env_var);
+/// The Python with numpy and matplotlib: $HANDY_PYTHON, else Debian's /usr/bin/python3.
+std::string PythonInterpreter();
+/// Runs PYTHON SCRIPT OUT_DIR (no shell: paths with spaces or quotes are safe); its file list
+/// on stdout goes to /dev/null, its errors to our stderr. Returns its exit status.
+int RunPlotScript(const std::string& python, const std::string& script, const std::string& out_dir);
+
 /// Prints "handy: error: MESSAGE" to stderr.
 void PrintError(const std::string& message);
 

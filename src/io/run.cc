@@ -13,8 +13,13 @@
 #include "handy/io/builder.h"
 #include "handy/kinematics/kinematics.h"
 
+#include "batch_common.h"
+
 namespace handy::io {
 namespace {
+
+using detail::Normalized;
+using detail::WriteText;
 
 namespace fs = std::filesystem;
 
@@ -26,31 +31,6 @@ struct ProgressData {
 void ProgressThunk(double fraction, void* data) {
   const auto* d = static_cast<const ProgressData*>(data);
   d->options->progress(fraction, fraction * d->duration);
-}
-
-void WriteText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-}
-
-/// Removes a temporary folder unless released (nothing half-written is left behind).
-struct TempFolderGuard {
-  fs::path path;
-  bool released = false;
-  ~TempFolderGuard() {
-    if (!released) {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  }
-};
-
-fs::path Normalized(const fs::path& dir) {
-  fs::path d = dir.lexically_normal();
-  if (d.filename().empty()) d = d.parent_path();
-  return d;
 }
 
 }  // namespace
@@ -175,28 +155,11 @@ void CheckOutputFolder(const fs::path& dir_in, bool force) {
 void WriteRunFolder(const RunResult& r, const fs::path& dir_in, bool force) {
   const fs::path dir = Normalized(dir_in);
   CheckOutputFolder(dir, force);
-  fs::path parent = dir.parent_path();
-  if (parent.empty()) parent = ".";
-  fs::create_directories(parent);
-  const std::string tag = std::to_string(::getpid());
-  TempFolderGuard tmp{parent / ("." + dir.filename().string() + ".tmp-" + tag)};
-  fs::remove_all(tmp.path);
-  fs::create_directory(tmp.path);
-  WriteTimeseriesCsv(r, tmp.path / "timeseries.csv");
-  WriteText(tmp.path / "metrics.json", MetricsJson(r));
-  WriteText(tmp.path / "scenario.yaml", r.resolved_yaml);
-  if (fs::exists(dir)) {
-    // Replace only now that the new folder is complete; the old one goes last.
-    const fs::path old = parent / ("." + dir.filename().string() + ".old-" + tag);
-    fs::remove_all(old);
-    fs::rename(dir, old);
-    fs::rename(tmp.path, dir);
-    tmp.released = true;
-    fs::remove_all(old);
-  } else {
-    fs::rename(tmp.path, dir);
-    tmp.released = true;
-  }
+  detail::StagedFolder tmp(dir);
+  WriteTimeseriesCsv(r, tmp.path() / "timeseries.csv");
+  WriteText(tmp.path() / "metrics.json", MetricsJson(r));
+  WriteText(tmp.path() / "scenario.yaml", r.resolved_yaml);
+  tmp.Commit();
 }
 
 }  // namespace handy::io

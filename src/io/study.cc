@@ -19,60 +19,20 @@
 #include "handy/io/builder.h"
 #include "handy/io/yaml_reader.h"
 
+#include "batch_common.h"
+
 namespace handy::io {
 namespace {
 
+using detail::FlowText;
+using detail::IsFolderName;
+using detail::KeyUnder;
+using detail::Normalized;
+using detail::OverrideKey;
+using detail::SetOverrides;
+using detail::WriteText;
+
 namespace fs = std::filesystem;
-
-/// A value of a `set:` map as the YAML text an override carries (flow style, one line).
-std::string FlowText(const YAML::Node& value) {
-  YAML::Emitter out;
-  out.SetMapFormat(YAML::Flow);
-  out.SetSeqFormat(YAML::Flow);
-  out << value;
-  return out.c_str();
-}
-
-/// The entries of a `set:` map as KEY=VALUE overrides.
-std::vector<std::string> SetOverrides(YamlReader& reader, const std::string& key) {
-  std::vector<std::string> overrides;
-  if (!reader.Has(key)) return overrides;
-  const YAML::Node set = reader.Get(key);
-  if (!set.IsMap()) {
-    throw reader.Expected(key, "a map of dotted keys to values (e.g. controller.solution: yaw)",
-                          set);
-  }
-  for (const auto& kv : set) {
-    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
-    if (k.empty() || k.find('=') != std::string::npos) {
-      throw reader.Error(key, "expected dotted keys such as controller.solution, got " +
-                                  DescribeNode(kv.first));
-    }
-    overrides.push_back(k + "=" + FlowText(kv.second));
-  }
-  return overrides;
-}
-
-/// A label must be usable as a folder name on any system.
-bool IsFolderName(const std::string& label) {
-  if (label.empty() || label.size() > 64 || label[0] == '.' || label[0] == '-') return false;
-  return std::all_of(label.begin(), label.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
-           c == '+';
-  });
-}
-
-/// Key of a KEY=VALUE override.
-std::string OverrideKey(const std::string& kv) { return kv.substr(0, kv.find('=')); }
-
-/// Whether `key` (from an error) is the override key or lies under it.
-bool KeyUnder(const std::string& key, const std::string& override_key) {
-  if (key == override_key) return true;
-  if (key.size() <= override_key.size() || key.compare(0, override_key.size(), override_key))
-    return false;
-  const char next = key[override_key.size()];
-  return next == '.' || next == '[';
-}
 
 /// One line of the validation error for run i: where the user must look.
 std::string DescribeRunError(const StudyRun& run, size_t i, const InputError& e) {
@@ -89,19 +49,6 @@ std::string DescribeRunError(const StudyRun& run, size_t i, const InputError& e)
     }
   }
   return fmt::format("runs[{}] ('{}'): {}", i, run.label, e.what());
-}
-
-fs::path Normalized(const fs::path& dir) {
-  fs::path d = dir.lexically_normal();
-  if (d.filename().empty()) d = d.parent_path();
-  return d;
-}
-
-void WriteText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 
 /// "12.34", or "1.23e+05" when large: the table stays readable for a diverged run.
@@ -238,21 +185,8 @@ StudyResult RunStudy(const Study& study, const std::vector<Scenario>& scenarios,
   CheckOutputFolder(out_dir, options.force);  // refuse before the runs, not after
   const auto start = std::chrono::steady_clock::now();
 
-  fs::path parent = out_dir.parent_path();
-  if (parent.empty()) parent = ".";
-  fs::create_directories(parent);
-  const std::string tag = std::to_string(::getpid());
-  const fs::path staging = parent / ("." + out_dir.filename().string() + ".partial-" + tag);
-  fs::remove_all(staging);
-  fs::create_directory(staging);
-  struct StagingGuard {
-    fs::path path;
-    bool released = false;
-    ~StagingGuard() {
-      std::error_code ec;
-      if (!released) fs::remove_all(path, ec);
-    }
-  } guard{staging};
+  detail::StagedFolder staged(out_dir);
+  const fs::path& staging = staged.path();
 
   StudyResult result;
   result.out_dir = out_dir;
@@ -302,18 +236,7 @@ StudyResult RunStudy(const Study& study, const std::vector<Scenario>& scenarios,
   WriteText(staging / "comparison.md", ComparisonMarkdown(study, result));
   WriteText(staging / "comparison.json", ComparisonJson(study, result));
 
-  // Replace the output folder only now that the new one is complete.
-  if (fs::exists(out_dir)) {
-    const fs::path old = parent / ("." + out_dir.filename().string() + ".old-" + tag);
-    fs::remove_all(old);
-    fs::rename(out_dir, old);
-    fs::rename(staging, out_dir);
-    guard.released = true;
-    fs::remove_all(old);
-  } else {
-    fs::rename(staging, out_dir);
-    guard.released = true;
-  }
+  staged.Commit();  // replaces the output folder only now that the new one is complete
   return result;
 }
 
