@@ -1,5 +1,7 @@
 #include "handy/io/builder.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "handy/common/angles.h"
@@ -67,6 +69,11 @@ BuiltScenario BuildScenario(const Scenario& s) {
     SimulationConfig& c = b.sim;
     c.dt = s.simulation.dt;
     c.duration = RunDuration(s, *b.trajectory);
+    if (s.simulation.metrics_from >= c.duration) {
+      throw ConfigError("simulation.metrics_from",
+                        fmt::format("expected a time before the end of the run ({} s), got {} s",
+                                    c.duration, s.simulation.metrics_from));
+    }
     const double dir = Rad(s.environment.current_direction_deg);
     c.current_ned = s.environment.current_speed * Vector3(std::cos(dir), std::sin(dir), 0.0);
     c.tracking_point = ControllerTrackingPoint(s.controller);

@@ -64,7 +64,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   r.status = sim->Run(&r.samples, options.progress ? ProgressThunk : nullptr, &pd);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!r.finished()) r.message = sim->message();
-  r.metrics = ComputeMetrics(r.samples, r.dt);
+  r.metrics = ComputeMetrics(r.samples, r.dt, scenario.simulation.metrics_from);
   r.metrics.steps = sim->step_index();
   r.metrics.sim_time_s = sim->time();
   r.steps_per_second = r.wall_time_s > 0.0 ? static_cast<double>(r.metrics.steps) / r.wall_time_s : 0.0;
@@ -121,6 +121,7 @@ std::string MetricsJson(const RunResult& r) {
   j["steps"] = m.steps;
   j["sim_time_s"] = m.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
+  j["metrics_from_s"] = m.from_s;
   j["steps_per_second"] = r.steps_per_second;
   j["max_abs_e_x_m"] = m.max_abs_e_x_m;
   j["max_abs_e_y_m"] = m.max_abs_e_y_m;

@@ -128,6 +128,8 @@ Scenario Parse(const YAML::Node& root, std::shared_ptr<const YamlSource> source,
     if (sim->Has("duration") && !sim->IsWord("duration", "auto")) {
       s.simulation.duration = sim->Number("duration", {Sign::kPositive, "s", false, "auto"});
     }
+    s.simulation.metrics_from =
+        sim->Number("metrics_from", s.simulation.metrics_from, {Sign::kNonNegative, "s"});
     sim->Done();
   }
   r.Done();
@@ -192,6 +194,7 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   n["initial"]["nu"] = YamlList(built.sim.nu0);
   n["simulation"]["dt"] = YamlNumber(s.simulation.dt);
   n["simulation"]["duration"] = YamlNumber(RunDuration(s, *trajectory));
+  n["simulation"]["metrics_from"] = YamlNumber(s.simulation.metrics_from);
 
   std::string header = "# Resolved scenario (every default explicit, the vehicle inline).\n";
   if (s.source) {

@@ -7,16 +7,20 @@
 
 namespace handy {
 
-Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt) {
+Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt, double from_s) {
   Metrics m;
+  m.from_s = from_s;
   if (samples.empty()) return m;
   const size_t n = samples.size();
   m.steps = static_cast<long>(n) - 1;
   m.sim_time_s = samples.back().t;
   Vector3 max_e = Vector3::Zero(), sum_sq = Vector3::Zero();
   double max_psi = 0.0, max_phi = 0.0, max_theta = 0.0;
+  size_t counted = 0;
   for (size_t i = 0; i < n; ++i) {
     const Sample& s = samples[i];
+    if (s.t < from_s - 1e-9 * dt) continue;  // tolerant to t_k = k dt rounding
+    ++counted;
     const Vector3 e = s.error.head<3>();
     max_e = max_e.cwiseMax(e.cwiseAbs());
     sum_sq += e.cwiseAbs2();
@@ -28,7 +32,8 @@ Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt) {
       m.thrust_effort_N2s += dt * s.control.u.squaredNorm();
     }
   }
-  const Vector3 rms = (sum_sq / static_cast<double>(n)).cwiseSqrt();
+  const Vector3 rms =
+      counted > 0 ? Vector3((sum_sq / static_cast<double>(counted)).cwiseSqrt()) : Vector3::Zero();
   m.max_abs_e_x_m = max_e.x();
   m.max_abs_e_y_m = max_e.y();
   m.max_abs_e_z_m = max_e.z();

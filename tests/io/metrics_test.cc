@@ -46,6 +46,29 @@ TEST(Metrics, PeaksRmsEffortAndFinalValues) {
   EXPECT_DOUBLE_EQ(m.final_e_psi_deg, Deg(0.05));
 }
 
+TEST(Metrics, AWindowFromSkipsTheStart) {
+  // From t = 0.5 s: the first sample (e_y = -0.2, 2 N) no longer counts; the final values and
+  // the step count are the whole run's.
+  const double dt = 0.5;
+  const std::vector<Sample> log = {MakeSample(0.0, 0.1, -0.2, 0.0, 0.1, 0.2, 1.0, -2.0),
+                                   MakeSample(0.5, -0.3, 0.0, 0.4, -0.3, -0.1, 3.0, 0.0),
+                                   MakeSample(1.0, 0.0, 0.1, 0.0, 0.05, 0.3, 100.0, 0.0)};
+  const Metrics m = ComputeMetrics(log, dt, 0.5);
+  EXPECT_EQ(m.from_s, 0.5);
+  EXPECT_EQ(m.steps, 2);
+  EXPECT_DOUBLE_EQ(m.max_abs_e_x_m, 0.3);
+  EXPECT_DOUBLE_EQ(m.max_abs_e_y_m, 0.1);
+  EXPECT_DOUBLE_EQ(m.rms_e_y_m, std::sqrt(0.01 / 2.0));
+  EXPECT_DOUBLE_EQ(m.max_abs_phi_deg, Deg(0.3));
+  EXPECT_DOUBLE_EQ(m.max_thruster_force_N, 3.0);
+  EXPECT_DOUBLE_EQ(m.thrust_effort_N2s, dt * 9.0);
+  EXPECT_EQ(m.final_e_y_m, 0.1);
+  // A window from 0 is the whole run.
+  const Metrics all = ComputeMetrics(log, dt, 0.0);
+  EXPECT_DOUBLE_EQ(all.max_abs_e_y_m, 0.2);
+  EXPECT_DOUBLE_EQ(all.max_thruster_force_N, 3.0);
+}
+
 TEST(Metrics, EmptyLogGivesZeros) {
   const Metrics m = ComputeMetrics({}, 0.01);
   EXPECT_EQ(m.steps, 0);

@@ -83,6 +83,12 @@ TEST(Scenario, ErrorsNameTheFileOrTheOverride) {
             "task, tracking_point, K, Kp, Ki, exact_H)");
   EXPECT_EQ(ErrorOf(hp, {"simulation.dt=-1"}), "--set simulation.dt: expected a number > 0 [s], got -1");
   EXPECT_EQ(ErrorOf(hp, {"vehicle.mass=-1"}), "--set vehicle.mass: expected a number > 0 [kg], got -1");
+  EXPECT_EQ(ErrorOf(hp, {"simulation.metrics_from=-1"}),
+            "--set simulation.metrics_from: expected a number >= 0 [s], got -1");
+  EXPECT_EQ(ErrorOf(hp, {"simulation.duration=10", "simulation.metrics_from=10"}),
+            "--set simulation.metrics_from: expected a time before the end of the run (10 s), "
+            "got 10 s");
+  EXPECT_EQ(ErrorOf(hp, {"simulation.duration=10", "simulation.metrics_from=5"}), "no error");
   EXPECT_EQ(ErrorOf(hp, {"nonsense"}), "--set nonsense: expected KEY=VALUE (e.g. --set trajectory.speed=0.3)");
   EXPECT_EQ(ErrorOf(hp, {"trajectory.kind=spiral"}),
             "--set trajectory.kind: expected one of seabed_scan | straight_line, got spiral");

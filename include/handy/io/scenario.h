@@ -49,6 +49,8 @@ struct InitialConfig {
 struct SimulationSettings {
   double dt = 0.01;                 ///< [s]
   std::optional<double> duration;   ///< [s]; empty: auto, the trajectory's own
+  /// [s] metrics (peaks, RMS, effort) from this time on; 0: the whole run.
+  double metrics_from = 0.0;
 };
 
 struct Scenario {
