@@ -50,7 +50,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   r.dt = b.sim.dt;
   r.tracking_point = *b.sim.tracking_point;
   for (const Thruster& t : b.model->params().thrusters) r.thruster_names.push_back(t.name);
-  r.resolved_yaml = ResolvedScenarioYaml(scenario);
+  if (options.resolved_yaml) r.resolved_yaml = ResolvedScenarioYaml(scenario);
 
   std::unique_ptr<Simulator> sim;
   try {

@@ -527,7 +527,9 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
       SweepRunOutcome& o = result.runs[i];
       try {
         const Scenario scenario = LoadScenario(sweep.base, runs[i].overrides);
-        RunResult r = RunScenario(scenario);
+        RunOptions run_options;
+        run_options.resolved_yaml = false;  // no run folder is written
+        RunResult r = RunScenario(scenario, run_options);
         o.metrics = r.metrics;
         r.samples.clear();  // the timeseries is not kept: free it now
         r.samples.shrink_to_fit();

@@ -23,6 +23,9 @@ struct RunOptions {
   /// Called about every 1% of the run with the fraction done and the simulated time [s];
   /// may be empty.
   std::function<void(double fraction, double t)> progress;
+  /// Fill RunResult::resolved_yaml (what scenario.yaml holds). A sweep, which writes no run
+  /// folders, turns it off: it rebuilds the scenario and costs about as much as a short run.
+  bool resolved_yaml = true;
 };
 
 struct RunResult {
