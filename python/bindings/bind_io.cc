@@ -98,7 +98,7 @@ void BindIo(py::module_& m) {
           [](const io::Scenario& s) -> Vector3 { return io::ControllerTrackingPoint(s.controller); },
           "[m] E in the body frame.")
       .def_property_readonly("dt", [](const io::Scenario& s) { return s.simulation.dt; }, "[s]")
-      .def("resolved_yaml", &io::ResolvedScenarioYaml,
+      .def("resolved_yaml", [](const io::Scenario& s) { return io::ResolvedScenarioYaml(s); },
            "The scenario with every key explicit and the vehicle inline (the scenario.yaml of a "
            "run folder). Raises ValueError like run().")
       .def("__repr__",

@@ -64,7 +64,13 @@ BuiltScenario BuildScenario(const Scenario& s) {
   }
   b.trajectory = BuildTrajectory(s);
   try {
-    b.controller = BuildController(s.controller, {b.model, b.trajectory.get(), s.simulation.dt});
+    b.solution = ResolveSolution(s.controller, *b.model);
+    ControllerConfig config = s.controller;
+    if (config.kind == "handy" && config.handy_solution == "auto") {
+      config.handy_solution = b.solution.name;  // the controller is built with the one picked
+      config.handy.freed_rotations = b.solution.freed;
+    }
+    b.controller = BuildController(config, {b.model, b.trajectory.get(), s.simulation.dt});
 
     SimulationConfig& c = b.sim;
     c.dt = s.simulation.dt;

@@ -44,13 +44,12 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   RunResult r;
   r.scenario = scenario.name;
   r.controller = scenario.controller.kind;
-  const ResolvedSolution solution = ResolveSolution(scenario.controller, *b.model);
-  r.solution = solution.name;
-  r.solution_why = solution.why;
+  r.solution = b.solution.name;
+  r.solution_why = b.solution.why;
   r.dt = b.sim.dt;
   r.tracking_point = *b.sim.tracking_point;
   for (const Thruster& t : b.model->params().thrusters) r.thruster_names.push_back(t.name);
-  if (options.resolved_yaml) r.resolved_yaml = ResolvedScenarioYaml(scenario);
+  if (options.resolved_yaml) r.resolved_yaml = ResolvedScenarioYaml(scenario, b);
 
   std::unique_ptr<Simulator> sim;
   try {

@@ -172,18 +172,17 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   return Parse(root, source, inlined);
 }
 
-std::string ResolvedScenarioYaml(const Scenario& s) {
-  const std::unique_ptr<Trajectory> trajectory = BuildTrajectory(s);
-  const BuiltScenario built = BuildScenario(s);
+std::string ResolvedScenarioYaml(const Scenario& s) { return ResolvedScenarioYaml(s, BuildScenario(s)); }
+
+std::string ResolvedScenarioYaml(const Scenario& s, const BuiltScenario& built) {
   YAML::Node n(YAML::NodeType::Map);
   n["name"] = s.name;
   n["description"] = s.description;
   n["vehicle"] = VehicleToYaml(s.vehicle);
   ControllerConfig controller = s.controller;  // solution auto: name the one picked
   if (controller.kind == "handy" && controller.handy_solution == "auto") {
-    const ResolvedSolution picked = ResolveSolution(controller, *built.model);
-    controller.handy_solution = picked.name;
-    controller.handy.freed_rotations = picked.freed;
+    controller.handy_solution = built.solution.name;
+    controller.handy.freed_rotations = built.solution.freed;
   }
   n["controller"] = ControllerConfigToYaml(controller);
   n["trajectory"] = TrajectoryToYaml(s.trajectory);
@@ -193,7 +192,7 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   n["initial"]["attitude_deg"] = YamlList(s.initial.attitude_deg);
   n["initial"]["nu"] = YamlList(built.sim.nu0);
   n["simulation"]["dt"] = YamlNumber(s.simulation.dt);
-  n["simulation"]["duration"] = YamlNumber(RunDuration(s, *trajectory));
+  n["simulation"]["duration"] = YamlNumber(built.sim.duration);
   n["simulation"]["metrics_from"] = YamlNumber(s.simulation.metrics_from);
 
   std::string header = "# Resolved scenario (every default explicit, the vehicle inline).\n";

@@ -52,15 +52,7 @@ void CheckDottedKey(const YamlReader& r, const std::string& key) {
 double FiniteNumber(const YamlReader& r, const std::string& key, const YAML::Node& n,
                     const std::string& what) {
   double x = 0.0;
-  bool ok = n.IsScalar() && n.Tag() != "!";
-  if (ok) {
-    try {
-      x = n.as<double>();
-    } catch (const YAML::Exception&) {
-      ok = false;
-    }
-  }
-  if (!ok || !std::isfinite(x)) throw r.Expected(key, what, n);
+  if (!ScalarNumber(n, &x) || !std::isfinite(x)) throw r.Expected(key, what, n);
   return x;
 }
 
@@ -345,12 +337,8 @@ Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_ove
         bool numbers = value.IsSequence() && value.size() > 0 &&
                        (components == 0 || value.size() == components);
         for (size_t j = 0; numbers && j < value.size(); ++j) {
-          numbers = value[j].IsScalar() && value[j].Tag() != "!";
-          try {
-            if (numbers) (void)value[j].as<double>();
-          } catch (const YAML::Exception&) {
-            numbers = false;
-          }
+          double unused = 0.0;
+          numbers = ScalarNumber(value[j], &unused);
         }
         numeric_lists = numeric_lists && numbers;
         if (numbers) components = value.size();

@@ -170,6 +170,16 @@ YAML::Node LoadYamlFile(const std::string& path) {
   return root;
 }
 
+bool ScalarNumber(const YAML::Node& n, double* x) {
+  if (!n.IsScalar() || n.Tag() == "!") return false;  // "!": a quoted string
+  try {
+    *x = n.as<double>();
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+  return true;
+}
+
 std::string DescribeNode(const YAML::Node& n) {
   if (!n.IsDefined()) return "nothing";
   switch (n.Type()) {
@@ -233,15 +243,7 @@ YAML::Node YamlReader::Require(const std::string& key) {
 double YamlReader::ParseNumber(const std::string& key, const YAML::Node& n,
                                const NumberSpec& spec) const {
   double x = 0.0;
-  bool ok = n.IsScalar() && n.Tag() != "!";
-  if (ok) {
-    try {
-      x = n.as<double>();
-    } catch (const YAML::Exception&) {
-      ok = false;
-    }
-  }
-  if (!ok || !spec.Accepts(x)) throw Expected(key, spec.Describe(), n);
+  if (!ScalarNumber(n, &x) || !spec.Accepts(x)) throw Expected(key, spec.Describe(), n);
   return x;
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "handy/control/controller.h"
+#include "handy/io/controller_config.h"
 #include "handy/io/scenario.h"
 #include "handy/model/vehicle_model.h"
 #include "handy/sim/simulator.h"
@@ -15,8 +16,9 @@ namespace handy::io {
 struct BuiltScenario {
   std::shared_ptr<const VehicleModel> model;
   std::unique_ptr<Trajectory> trajectory;
-  std::unique_ptr<Controller> controller;
+  std::unique_ptr<Controller> controller;  ///< built with `solution` ("auto" resolved once)
   SimulationConfig sim;
+  ResolvedSolution solution;  ///< the solution run, and why for "auto"
 };
 
 /// The trajectory of the scenario. Throws InputError at the trajectory key.
@@ -29,6 +31,9 @@ std::unique_ptr<Trajectory> BuildTrajectory(const Scenario& scenario);
 /// ramp). Current: speed * [cos, sin, 0] of direction_deg. Throws InputError (a core
 /// ConfigError is reported at its key in the scenario file or override).
 BuiltScenario BuildScenario(const Scenario& scenario);
+
+/// ResolvedScenarioYaml (scenario.h) of a scenario already built, without building it again.
+std::string ResolvedScenarioYaml(const Scenario& scenario, const BuiltScenario& built);
 
 /// [s] the duration the run will use (simulation.duration or the trajectory's own).
 double RunDuration(const Scenario& scenario, const Trajectory& trajectory);

@@ -24,7 +24,8 @@ struct RunOptions {
   /// may be empty.
   std::function<void(double fraction, double t)> progress;
   /// Fill RunResult::resolved_yaml (what scenario.yaml holds). A sweep, which writes no run
-  /// folders, turns it off: it rebuilds the scenario and costs about as much as a short run.
+  /// folders, turns it off: emitting the vehicle and scenario as YAML is a large part of a
+  /// short run's cost.
   bool resolved_yaml = true;
 };
 

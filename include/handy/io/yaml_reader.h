@@ -87,6 +87,10 @@ YAML::Node LoadYamlFile(const std::string& path);
 /// "'abc'", "-1", "a list of 2 items", "a map", "nothing": what a node is, for messages.
 std::string DescribeNode(const YAML::Node& node);
 
+/// The node as a number: true and *x set for a plain scalar that YAML reads as a double (.nan
+/// and .inf included; the caller checks the range), false otherwise.
+bool ScalarNumber(const YAML::Node& node, double* x);
+
 class YamlReader {
  public:
   /// Reader of the map `node` found at dotted `path` ("" for the document) of `source`.
