@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "command.h"
-#include "handy/common/error.h"
 #include "handy/actuation/actuation_analysis.h"
+#include "handy/common/error.h"
 #include "handy/guidance/handy_matrix.h"
 #include "handy/guidance/solutions.h"
 #include "handy/io/input_error.h"
@@ -44,7 +44,8 @@ int Check(const CheckOptions& o) {
               v.source.c_str(), a.Report().c_str());
 
   const StabilityReport st = CheckStaticStability(model, o.speed, a.independent);
-  std::printf("static stiffness at %.3g m/s (restoring moment against the Munk moment):\n", o.speed);
+  std::printf("static stiffness at %.3g m/s (restoring moment against the Munk moment):\n",
+              o.speed);
   for (const auto& r : st.rotations) {
     char critical[64];
     if (std::isinf(r.critical_speed)) {
@@ -95,13 +96,15 @@ int Check(const CheckOptions& o) {
 
 void RegisterCheckCommand(CommandSet& commands) {
   auto opt = std::make_shared<CheckOptions>();
-  CLI::App* cmd = commands.Add(
-      "check", "Check a vehicle before simulating: actuation analysis, static stability of the "
-               "unactuated rotations at a speed, possible tasks, lever-arm warnings.",
-      [opt] { return Check(*opt); });
+  CLI::App* cmd =
+      commands.Add("check",
+                   "Check a vehicle before simulating: actuation analysis, static stability of the "
+                   "unactuated rotations at a speed, possible tasks, lever-arm warnings.",
+                   [opt] { return Check(*opt); });
   cmd->add_option("vehicle", opt->vehicle, "vehicle file (vehicles/*.yaml)")->required();
   cmd->add_option("--speed", opt->speed, "forward speed U [m/s]")->capture_default_str();
-  cmd->add_option("--task", opt->task, "DOFs required at E, comma-separated")->capture_default_str();
+  cmd->add_option("--task", opt->task, "DOFs required at E, comma-separated")
+      ->capture_default_str();
   cmd->add_option("--point", opt->point, "tracking point E = ex,ey,ez [m]")->capture_default_str();
   cmd->add_option("--min-lever", opt->min_lever, "warn below this lever arm [m]")
       ->capture_default_str();

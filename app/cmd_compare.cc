@@ -27,8 +27,8 @@ struct CompareOptions {
 };
 
 void PrintTable(const io::StudyResult& r) {
-  std::printf("%-12s %-26s %9s %9s %9s %9s %9s %9s %9s\n", "run", "status", "e_x [mm]",
-              "e_y [mm]", "e_z [mm]", "yaw [deg]", "roll [deg]", "thrust[N]", "wall [s]");
+  std::printf("%-12s %-26s %9s %9s %9s %9s %9s %9s %9s\n", "run", "status", "e_x [mm]", "e_y [mm]",
+              "e_z [mm]", "yaw [deg]", "roll [deg]", "thrust[N]", "wall [s]");
   for (const auto& o : r.runs) {
     if (!o.simulated) {
       std::printf("%-12s %-26s %s\n", o.label.c_str(), o.StatusText().c_str(), o.message.c_str());
@@ -55,7 +55,8 @@ int Compare(const CompareOptions& o) {
   io::StudyOptions options;
   options.jobs = o.jobs;
   options.force = o.force;
-  if (!o.quiet) options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  if (!o.quiet)
+    options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   const io::StudyResult result = io::RunStudy(study, scenarios, out, options);
 
   if (!o.quiet) PrintTable(result);
@@ -99,7 +100,8 @@ void RegisterCompareCommand(CommandSet& commands) {
                   "override a scenario key in every run, KEY=VALUE with VALUE in YAML "
                   "(repeatable; applied after the study's own overrides)")
       ->allow_extra_args(false);
-  cmd->add_flag("--force,-f", o->force, "replace a non-empty output folder (once all runs are done)");
+  cmd->add_flag("--force,-f", o->force,
+                "replace a non-empty output folder (once all runs are done)");
   cmd->add_option("--jobs,-j", o->jobs, "runs simulated at the same time (threads), default 2");
   cmd->add_flag("--no-plots", o->no_plots, "do not call scripts/plot_study.py");
   cmd->add_flag("--quiet,-q", o->quiet, "print no progress and no table (paths and errors only)");

@@ -52,18 +52,21 @@ int Matrix(const MatrixOptions& o) {
   if (!o.scenario.empty()) {
     const io::Scenario s = io::LoadScenario(o.scenario, o.overrides);
     if (s.controller.kind != "handy") {
-      throw io::InputError(o.scenario, "controller.kind",
-                           "handy matrix needs a handy controller, got '" + s.controller.kind + "'");
+      throw io::InputError(
+          o.scenario, "controller.kind",
+          "handy matrix needs a handy controller, got '" + s.controller.kind + "'");
     }
     vehicle = s.vehicle.params;
     vehicle_from = s.vehicle.file.empty() ? o.scenario : s.vehicle.file;
     p = s.controller.handy;
     solution = s.controller.handy_solution;
   } else {
-    if (o.vehicle.empty()) throw io::InputError("--vehicle", "", "give --vehicle FILE or --scenario FILE");
+    if (o.vehicle.empty())
+      throw io::InputError("--vehicle", "", "give --vehicle FILE or --scenario FILE");
     if (o.compensate.empty()) {
-      throw io::InputError("--compensate", "", "give the compensating rotation: roll, yaw, pitch, "
-                                               "a '+'-joined set, or none");
+      throw io::InputError("--compensate", "",
+                           "give the compensating rotation: roll, yaw, pitch, "
+                           "a '+'-joined set, or none");
     }
     vehicle = io::LoadVehicleFile(o.vehicle).params;
     vehicle_from = o.vehicle;
@@ -112,14 +115,14 @@ void RegisterMatrixCommand(CommandSet& commands) {
       "section 4.3.",
       [o] { return Matrix(*o); });
   cmd->add_option("--vehicle", o->vehicle, "vehicle file (vehicles/*.yaml)");
-  cmd->add_option("--task", o->task, "DOFs required at E, comma-separated")
-      ->capture_default_str();
+  cmd->add_option("--task", o->task, "DOFs required at E, comma-separated")->capture_default_str();
   cmd->add_option("--compensate", o->compensate,
                   "rotation freed to compensate the missing translation: roll, yaw, pitch, "
                   "a '+'-joined set, or none");
   cmd->add_option("--point", o->point, "tracking point E = ex,ey,ez [m] in the body frame")
       ->capture_default_str();
-  cmd->add_flag("--exact", o->exact, "the exact H (solve the task rows of T) instead of Algorithm 1");
+  cmd->add_flag("--exact", o->exact,
+                "the exact H (solve the task rows of T) instead of Algorithm 1");
   cmd->add_option("--scenario", o->scenario, "take vehicle, task, E and solution from a scenario")
       ->excludes("--vehicle")
       ->excludes("--compensate");

@@ -24,7 +24,8 @@ struct RunCommandOptions {
 class ProgressPrinter {
  public:
   explicit ProgressPrinter(std::string name)
-      : name_(std::move(name)), tty_(::isatty(::fileno(stderr)) != 0),
+      : name_(std::move(name)),
+        tty_(::isatty(::fileno(stderr)) != 0),
         start_(std::chrono::steady_clock::now()) {}
   ~ProgressPrinter() {
     if (tty_ && shown_) std::fprintf(stderr, "\r\033[K");
@@ -97,7 +98,8 @@ void RegisterRunCommand(CommandSet& commands) {
                   "override a key, KEY=VALUE with VALUE in YAML (repeatable), e.g. "
                   "trajectory.speed=0.3 or controller.tracking_point=[0.2,0,0.1]")
       ->allow_extra_args(false);
-  cmd->add_flag("--force,-f", o->force, "replace a non-empty output folder (after the run succeeded)");
+  cmd->add_flag("--force,-f", o->force,
+                "replace a non-empty output folder (after the run succeeded)");
   cmd->add_flag("--quiet,-q", o->quiet, "print no progress and no summary (errors only)");
   cmd->footer(
       "Example:\n"

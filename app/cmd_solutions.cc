@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "command.h"
-#include "handy/common/error.h"
 #include "handy/actuation/actuation_analysis.h"
+#include "handy/common/error.h"
 #include "handy/guidance/handy_matrix.h"
 #include "handy/guidance/solutions.h"
 #include "handy/io/input_error.h"
@@ -50,17 +50,20 @@ int Solutions(const SolutionsOptions& o) {
 
 void RegisterSolutionsCommand(CommandSet& commands) {
   auto opt = std::make_shared<SolutionsOptions>();
-  CLI::App* cmd = commands.Add(
-      "solutions", "List every valid compensation (freed rotation per missing translation) of a "
+  CLI::App* cmd =
+      commands.Add("solutions",
+                   "List every valid compensation (freed rotation per missing translation) of a "
                    "vehicle for a task at a tracking point, with h_E, H and what is given up.",
-      [opt] { return Solutions(*opt); });
+                   [opt] { return Solutions(*opt); });
   cmd->add_option("vehicle", opt->vehicle, "vehicle file (vehicles/*.yaml)")->required();
-  cmd->add_option("--task", opt->task, "DOFs required at E, comma-separated")->capture_default_str();
+  cmd->add_option("--task", opt->task, "DOFs required at E, comma-separated")
+      ->capture_default_str();
   cmd->add_option("--point", opt->point, "tracking point E = ex,ey,ez [m] in the body frame")
       ->capture_default_str();
   cmd->add_option("--min-lever", opt->min_lever, "warn below this lever arm [m]")
       ->capture_default_str();
-  cmd->footer("Example: handy solutions vehicles/rsm.yaml --task surge,sway,heave,yaw --point 0.2,0,0.2");
+  cmd->footer(
+      "Example: handy solutions vehicles/rsm.yaml --task surge,sway,heave,yaw --point 0.2,0,0.2");
 }
 
 }  // namespace handy::cli

@@ -66,10 +66,10 @@ class SweepProgress {
     last_twentieth_ = twentieth;
     const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
     char line[256];
-    std::snprintf(line, sizeof line, "sweep %s: %zu/%zu runs (%.0f%%), %s elapsed, %s", name_.c_str(),
-                  done, total, 100.0 * static_cast<double>(done) / static_cast<double>(total),
-                  Duration(elapsed).c_str(),
-                  last ? "done" : ("about " + Duration(left) + " left").c_str());
+    std::snprintf(
+        line, sizeof line, "sweep %s: %zu/%zu runs (%.0f%%), %s elapsed, %s", name_.c_str(), done,
+        total, 100.0 * static_cast<double>(done) / static_cast<double>(total),
+        Duration(elapsed).c_str(), last ? "done" : ("about " + Duration(left) + " left").c_str());
     if (tty_) {
       std::fprintf(stderr, "\r\033[K%s", line);
       std::fflush(stderr);
@@ -96,8 +96,8 @@ void PrintSummary(const io::Sweep& sweep, const std::vector<io::SweepRun>& runs,
               r.wall_time_s > 0.0 ? static_cast<double>(r.runs.size()) / r.wall_time_s : 0.0);
   const std::vector<io::SweepGroup> groups = io::SummarizeSweep(sweep, runs, r);
   if (groups.size() > 1 && groups.size() <= 20) {
-    std::printf("  %-48s %5s %9s %9s %9s %9s\n", "group", "ok", "mean [mm]", "max [mm]",
-                "mean [N]", "max [N]");
+    std::printf("  %-48s %5s %9s %9s %9s %9s\n", "group", "ok", "mean [mm]", "max [mm]", "mean [N]",
+                "max [N]");
     for (const io::SweepGroup& g : groups) {
       if (g.finished == 0) {
         std::printf("  %-48s %2zu/%-2zu\n", g.label.c_str(), g.finished, g.runs);
@@ -180,7 +180,8 @@ void RegisterSweepCommand(CommandSet& commands) {
                   "override a scenario key in every run, KEY=VALUE with VALUE in YAML "
                   "(repeatable; applied last, after the grid and the draws)")
       ->allow_extra_args(false);
-  cmd->add_flag("--force,-f", o->force, "replace a non-empty output folder (once all runs are done)");
+  cmd->add_flag("--force,-f", o->force,
+                "replace a non-empty output folder (once all runs are done)");
   cmd->add_option("--jobs,-j", o->jobs, "runs simulated at the same time (threads), default 2");
   cmd->add_flag("--no-plots", o->no_plots, "do not call scripts/plot_sweep.py");
   cmd->add_flag("--quiet,-q", o->quiet, "print no progress and no summary (paths and errors only)");

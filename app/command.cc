@@ -39,7 +39,8 @@ std::string PythonInterpreter() {
   return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
 
-int RunPlotScript(const std::string& python, const std::string& script, const std::string& out_dir) {
+int RunPlotScript(const std::string& python, const std::string& script,
+                  const std::string& out_dir) {
   std::fflush(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) return -1;
@@ -58,7 +59,6 @@ int RunPlotScript(const std::string& python, const std::string& script, const st
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-
 Eigen::Vector3d ParsePointOption(const std::string& text) {
   std::string t = text;
   for (char& ch : t)
@@ -67,12 +67,14 @@ Eigen::Vector3d ParsePointOption(const std::string& text) {
   Eigen::Vector3d E;
   for (int i = 0; i < 3; ++i) {
     if (!(in >> E(i))) {
-      throw io::InputError("--point", "", "expected three numbers ex,ey,ez [m], got '" + text + "'");
+      throw io::InputError("--point", "",
+                           "expected three numbers ex,ey,ez [m], got '" + text + "'");
     }
   }
   std::string rest;
   if (in >> rest || !E.allFinite()) {
-    throw io::InputError("--point", "", "expected three finite numbers ex,ey,ez [m], got '" + text + "'");
+    throw io::InputError("--point", "",
+                         "expected three finite numbers ex,ey,ez [m], got '" + text + "'");
   }
   return E;
 }

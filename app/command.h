@@ -24,9 +24,9 @@
 namespace handy::cli {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;     ///< I/O or unexpected error
-inline constexpr int kExitBadInput = 2;    ///< bad file, key, value or option
-inline constexpr int kExitRunFailed = 3;   ///< the simulation stopped on numerical trouble
+inline constexpr int kExitFailure = 1;    ///< I/O or unexpected error
+inline constexpr int kExitBadInput = 2;   ///< bad file, key, value or option
+inline constexpr int kExitRunFailed = 3;  ///< the simulation stopped on numerical trouble
 
 /// The action of a subcommand, run after parsing; returns the exit code.
 using CommandAction = std::function<int()>;

@@ -23,13 +23,16 @@ namespace handy::cli {
 HANDY_COMMANDS(HANDY_DECLARE_COMMAND)
 #undef HANDY_DECLARE_COMMAND
 
-void PrintError(const std::string& message) { std::fprintf(stderr, "handy: error: %s\n", message.c_str()); }
+void PrintError(const std::string& message) {
+  std::fprintf(stderr, "handy: error: %s\n", message.c_str());
+}
 }  // namespace handy::cli
 
 int main(int argc, char** argv) {
   using namespace handy::cli;
-  CLI::App app{"handy: model-based kinematic guidance (the Handy matrix) for underactuated AUVs.\n"
-               "Simulates scenario files and inspects the Handy matrix H (Degorre et al.)."};
+  CLI::App app{
+      "handy: model-based kinematic guidance (the Handy matrix) for underactuated AUVs.\n"
+      "Simulates scenario files and inspects the Handy matrix H (Degorre et al.)."};
   app.require_subcommand(1);
   app.footer("Run 'handy COMMAND --help' for a command's options and an example.");
   CommandSet commands(app);

@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
   std::unique_ptr<HandyController> controller;
   try {  // setup may throw (bad file, design rules of section 4.3); the loop below does not
     model = std::make_shared<const VehicleModel>(io::LoadVehicleFile(path).params);
-    HandyControllerParams params;        // Table 1: E = [0.2, 0, 0.2] m, K = Kp = 8, Ki = 2
-    params.freed_rotations(5) = 1.0;     // yaw compensates sway: H_r of eq. (22)
+    HandyControllerParams params;     // Table 1: E = [0.2, 0, 0.2] m, K = Kp = 8, Ki = 2
+    params.freed_rotations(5) = 1.0;  // yaw compensates sway: H_r of eq. (22)
     controller = std::make_unique<HandyController>(model, params);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -5,6 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+bash scripts/check_format.sh
 BUILD=${BUILD_DIR:-build-test}
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHANDY_ASSERTS=ON -DHANDY_WERROR=${HANDY_WERROR:-OFF} \
   -DPython3_EXECUTABLE=/usr/bin/python3

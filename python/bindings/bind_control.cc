@@ -37,8 +37,9 @@ namespace {
 template <int N>
 Eigen::Matrix<double, N, 1> Vec(const py::handle& obj, const char* name) {
   using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-  if (obj.is_none()) throw py::value_error(std::string(name) + ": expected " +
-                                           std::to_string(N) + " numbers, got None");
+  if (obj.is_none())
+    throw py::value_error(std::string(name) + ": expected " + std::to_string(N) +
+                          " numbers, got None");
   const Array a = Array::ensure(obj);  // null (error cleared) when obj is not numeric
   if (!a || a.ndim() != 1 || a.shape(0) != N) {
     std::ostringstream msg;
@@ -92,8 +93,10 @@ DofMask ParseSolution(const std::string& solution) {
     throw py::value_error("solution: " + e.message() + ", or none; got '" + solution + "'");
   }
   if (freed.head<3>().any()) {  // a solution frees rotations only (paper section 4)
-    throw py::value_error("solution: expected rotations (roll, yaw, pitch, or a '+'-joined set) "
-                          "or none, got '" + solution + "'");
+    throw py::value_error(
+        "solution: expected rotations (roll, yaw, pitch, or a '+'-joined set) "
+        "or none, got '" +
+        solution + "'");
   }
   return freed;
 }
@@ -107,8 +110,9 @@ DofMask ParseTask(const py::object& task) {
     try {
       for (const std::string& s : task.cast<std::vector<std::string>>()) list += s + ",";
     } catch (const py::cast_error&) {
-      throw py::value_error("task: expected a list of DOF names such as "
-                            "['surge', 'sway', 'heave', 'yaw']");
+      throw py::value_error(
+          "task: expected a list of DOF names such as "
+          "['surge', 'sway', 'heave', 'yaw']");
     }
   }
   try {
@@ -137,8 +141,8 @@ void BindControl(py::module_& m) {
                         "The reference at one instant: eta_d (6), eta_dot, eta_ddot (NED, ZYX "
                         "Euler),\narc_length [m] and the path segment. Read-only; "
                         "PathTrajectory.evaluate(t) makes them.")
-      .def(py::init([](const py::object& eta, const py::object& eta_dot,
-                       const py::object& eta_ddot, double arc_length, int segment) {
+      .def(py::init([](const py::object& eta, const py::object& eta_dot, const py::object& eta_ddot,
+                       double arc_length, int segment) {
              Reference r;
              r.eta = Vec<6>(eta, "eta");
              r.eta_dot = VecOrZero<6>(eta_dot, "eta_dot");
@@ -150,13 +154,13 @@ void BindControl(py::module_& m) {
            py::arg("eta"), py::arg("eta_dot") = py::none(), py::arg("eta_ddot") = py::none(),
            py::arg("arc_length") = 0.0, py::arg("segment") = 0,
            "A reference of your own (e.g. from another trajectory generator).")
-      .def_property_readonly("eta", [](const Reference& r) -> Vector6 { return r.eta; },
-                             "eta_d (6) [m, rad]")
+      .def_property_readonly(
+          "eta", [](const Reference& r) -> Vector6 { return r.eta; }, "eta_d (6) [m, rad]")
       .def_property_readonly("eta_dot", [](const Reference& r) -> Vector6 { return r.eta_dot; })
-      .def_property_readonly("eta_ddot",
-                             [](const Reference& r) -> Vector6 { return r.eta_ddot; })
-      .def_property_readonly("arc_length", [](const Reference& r) { return r.arc_length; },
-                             "[m] path station sigma(t)")
+      .def_property_readonly("eta_ddot", [](const Reference& r) -> Vector6 { return r.eta_ddot; })
+      .def_property_readonly(
+          "arc_length", [](const Reference& r) { return r.arc_length; },
+          "[m] path station sigma(t)")
       .def_property_readonly("segment", [](const Reference& r) { return r.segment; })
       .def("__repr__", [](const Reference& r) {
         std::ostringstream s;
@@ -171,11 +175,11 @@ void BindControl(py::module_& m) {
       .def("evaluate", &PathTrajectory::Evaluate, py::arg("t"),
            "Reference at t [s]: eta_d and its first and second derivatives in closed form.")
       .def_property_readonly("duration", &PathTrajectory::duration, "[s]")
-      .def_property_readonly("length", [](const PathTrajectory& p) { return p.path().length(); },
-                             "[m] path length")
+      .def_property_readonly(
+          "length", [](const PathTrajectory& p) { return p.path().length(); }, "[m] path length")
       .def_property_readonly("depth", &PathTrajectory::depth, "[m]")
-      .def_property_readonly("speed", [](const PathTrajectory& p) { return p.time_law().speed; },
-                             "[m/s]")
+      .def_property_readonly(
+          "speed", [](const PathTrajectory& p) { return p.time_law().speed; }, "[m/s]")
       .def("__repr__", [](const PathTrajectory& p) {
         std::ostringstream s;
         s << "<handy.PathTrajectory " << p.path().segments().size() << " segments, "
@@ -248,9 +252,8 @@ void BindControl(py::module_& m) {
       "(eq. 21),\nthen u = B⁺ tau_c (eq. 11) with anti-windup. It holds its own copy of the "
       "vehicle model.")
       .def(py::init([](const VehicleModel& model, const std::string& solution,
-                       const py::object& tracking_point, const py::object& K,
-                       const py::object& Kp, const py::object& Ki, const py::object& task,
-                       bool exact_H) {
+                       const py::object& tracking_point, const py::object& K, const py::object& Kp,
+                       const py::object& Ki, const py::object& task, bool exact_H) {
              HandyControllerParams p;
              p.freed_rotations = ParseSolution(solution);
              p.tracking_point = Vec<3>(tracking_point, "tracking_point");
@@ -316,8 +319,7 @@ void BindControl(py::module_& m) {
           "tracking_point", [](const HandyController& c) -> Vector3 { return c.guidance().E(); },
           "E [m], body frame.")
       .def_property_readonly(
-          "integral_state",
-          [](const HandyController& c) -> Vector6 { return c.integral_state(); },
+          "integral_state", [](const HandyController& c) -> Vector6 { return c.integral_state(); },
           "chi (6), the integral of the masked error e of E (eq. 14b).")
       .def("__repr__", [](const HandyController& c) {
         return "<handy.HandyController H for h_E = [" + DofListString(c.solution().h_E) + "]>";
@@ -332,8 +334,8 @@ void BindControl(py::module_& m) {
           throw py::value_error("dt: expected a finite time step > 0 [s], got " +
                                 std::to_string(dt));
         }
-        return PlantRk4Step(model, Vec<12>(x, "x"), Vec<6>(tau, "tau"),
-                            Vec<3>(current, "current"), dt);
+        return PlantRk4Step(model, Vec<12>(x, "x"), Vec<6>(tau, "tau"), Vec<3>(current, "current"),
+                            dt);
       },
       py::arg("model"), py::arg("x"), py::arg("tau"), py::arg("dt"),
       py::arg_v("current", Vector3::Zero().eval(), "[0, 0, 0]"),

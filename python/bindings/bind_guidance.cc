@@ -74,8 +74,8 @@ void BindGuidance(py::module_& m) {
         "Mask of 'surge,sway,heave,yaw' or 'yaw+pitch'; ValueError names `key`.");
   m.def(
       "dof_list_string",
-      [](const DofMask& mask) { return DofListString(CheckedMask(mask, "mask")); },
-      py::arg("mask"), "'surge, sway, heave, yaw' for a mask.");
+      [](const DofMask& mask) { return DofListString(CheckedMask(mask, "mask")); }, py::arg("mask"),
+      "'surge, sway, heave, yaw' for a mask.");
 }
 
 }  // namespace handy::python

@@ -84,25 +84,29 @@ void BindIo(py::module_& m) {
       .def_readonly("description", &io::Scenario::description)
       .def_property_readonly("file",
                              [](const io::Scenario& s) { return s.source ? s.source->file : ""; })
-      .def_property_readonly("vehicle_file",
-                             [](const io::Scenario& s) { return s.vehicle.file; },
-                             "The vehicle file, or '' for an inline vehicle.")
-      .def_property_readonly("vehicle",
-                             [](const io::Scenario& s) { return VehicleModel(s.vehicle.params); },
-                             "The scenario's VehicleModel (a copy).")
+      .def_property_readonly(
+          "vehicle_file", [](const io::Scenario& s) { return s.vehicle.file; },
+          "The vehicle file, or '' for an inline vehicle.")
+      .def_property_readonly(
+          "vehicle", [](const io::Scenario& s) { return VehicleModel(s.vehicle.params); },
+          "The scenario's VehicleModel (a copy).")
       .def_property_readonly("controller", [](const io::Scenario& s) { return s.controller.kind; })
       .def_property_readonly(
-          "solution", [](const io::Scenario& s) { return io::ControllerSolutionName(s.controller); })
+          "solution",
+          [](const io::Scenario& s) { return io::ControllerSolutionName(s.controller); })
       .def_property_readonly(
           "tracking_point",
-          [](const io::Scenario& s) -> Vector3 { return io::ControllerTrackingPoint(s.controller); },
+          [](const io::Scenario& s) -> Vector3 {
+            return io::ControllerTrackingPoint(s.controller);
+          },
           "[m] E in the body frame.")
-      .def_property_readonly("dt", [](const io::Scenario& s) { return s.simulation.dt; }, "[s]")
-      .def("resolved_yaml", [](const io::Scenario& s) { return io::ResolvedScenarioYaml(s); },
-           "The scenario with every key explicit and the vehicle inline (the scenario.yaml of a "
-           "run folder). Raises ValueError like run().")
-      .def("__repr__",
-           [](const io::Scenario& s) { return "<handy.Scenario '" + s.name + "'>"; });
+      .def_property_readonly(
+          "dt", [](const io::Scenario& s) { return s.simulation.dt; }, "[s]")
+      .def(
+          "resolved_yaml", [](const io::Scenario& s) { return io::ResolvedScenarioYaml(s); },
+          "The scenario with every key explicit and the vehicle inline (the scenario.yaml of a "
+          "run folder). Raises ValueError like run().")
+      .def("__repr__", [](const io::Scenario& s) { return "<handy.Scenario '" + s.name + "'>"; });
 
   py::class_<RunRecord>(m, "RunResult",
                         "One run: status, metrics (the metrics.json keys) and timeseries "
@@ -114,16 +118,19 @@ void BindIo(py::module_& m) {
           "status", [](const RunRecord& r) { return std::string(io::StatusName(r.result.status)); },
           "'finished' or 'failed'.")
       .def_property_readonly("finished", [](const RunRecord& r) { return r.result.finished(); })
-      .def_property_readonly("message", [](const RunRecord& r) { return r.result.message; },
-                             "Why the run failed ('t = 12.340 s: w is nan'), else ''.")
-      .def_property_readonly("dt", [](const RunRecord& r) { return r.result.dt; }, "[s]")
+      .def_property_readonly(
+          "message", [](const RunRecord& r) { return r.result.message; },
+          "Why the run failed ('t = 12.340 s: w is nan'), else ''.")
+      .def_property_readonly(
+          "dt", [](const RunRecord& r) { return r.result.dt; }, "[s]")
       .def_property_readonly(
           "tracking_point", [](const RunRecord& r) -> Vector3 { return r.result.tracking_point; },
           "[m] E in the body frame.")
       .def_property_readonly("thruster_names",
                              [](const RunRecord& r) { return r.result.thruster_names; })
-      .def_property_readonly("columns", [](const RunRecord& r) { return r.columns; },
-                             "The timeseries.csv header, in order.")
+      .def_property_readonly(
+          "columns", [](const RunRecord& r) { return r.columns; },
+          "The timeseries.csv header, in order.")
       .def_property_readonly(
           "metrics",
           [](const RunRecord& r) {
@@ -144,7 +151,8 @@ void BindIo(py::module_& m) {
           },
           "dict column name -> float64 array (one value per sample t_0..t_N, SI units, angles in "
           "rad, saturated as 0/1), the numbers of timeseries.csv.")
-      .def_property_readonly("resolved_yaml", [](const RunRecord& r) { return r.result.resolved_yaml; })
+      .def_property_readonly("resolved_yaml",
+                             [](const RunRecord& r) { return r.result.resolved_yaml; })
       .def_property_readonly("wall_time_s", [](const RunRecord& r) { return r.result.wall_time_s; })
       .def(
           "write",

@@ -26,26 +26,29 @@ void BindModel(py::module_& m) {
            py::arg("path"),
            "Loads a vehicle file; raises ValueError naming the file and the key when it is bad.")
       .def_property_readonly("name", [](const VehicleModel& v) { return v.params().name; })
-      .def_property_readonly("mass", [](const VehicleModel& v) { return v.params().mass; },
-                             "[kg]")
-      .def_property_readonly("weight", [](const VehicleModel& v) { return v.params().weight; },
-                             "[N]")
-      .def_property_readonly("buoyancy",
-                             [](const VehicleModel& v) { return v.params().buoyancy; }, "[N]")
       .def_property_readonly(
-          "thruster_names",
-          [](const VehicleModel& v) {
-            std::vector<std::string> names;
-            for (const Thruster& t : v.params().thrusters) names.push_back(t.name);
-            return names;
-          })
+          "mass", [](const VehicleModel& v) { return v.params().mass; }, "[kg]")
+      .def_property_readonly(
+          "weight", [](const VehicleModel& v) { return v.params().weight; }, "[N]")
+      .def_property_readonly(
+          "buoyancy", [](const VehicleModel& v) { return v.params().buoyancy; }, "[N]")
+      .def_property_readonly("thruster_names",
+                             [](const VehicleModel& v) {
+                               std::vector<std::string> names;
+                               for (const Thruster& t : v.params().thrusters)
+                                 names.push_back(t.name);
+                               return names;
+                             })
       .def_property_readonly("num_thrusters", &VehicleModel::num_thrusters)
-      .def_property_readonly("M", [](const VehicleModel& v) -> Matrix6 { return v.M(); },
-                             "M = M_RB + M_A (6x6) about the body origin.")
-      .def_property_readonly("M_RB", [](const VehicleModel& v) -> Matrix6 { return v.M_RB(); },
-                             "Rigid-body mass matrix (6x6, Fossen 2021 eq. 3.44).")
-      .def_property_readonly("M_A", [](const VehicleModel& v) -> Matrix6 { return v.M_A(); },
-                             "Added-mass matrix (6x6), -diag(X_udot..N_rdot).")
+      .def_property_readonly(
+          "M", [](const VehicleModel& v) -> Matrix6 { return v.M(); },
+          "M = M_RB + M_A (6x6) about the body origin.")
+      .def_property_readonly(
+          "M_RB", [](const VehicleModel& v) -> Matrix6 { return v.M_RB(); },
+          "Rigid-body mass matrix (6x6, Fossen 2021 eq. 3.44).")
+      .def_property_readonly(
+          "M_A", [](const VehicleModel& v) -> Matrix6 { return v.M_A(); },
+          "Added-mass matrix (6x6), -diag(X_udot..N_rdot).")
       .def_property_readonly("M_inv", [](const VehicleModel& v) -> Matrix6 { return v.M_inv(); })
       .def_property_readonly(
           "B", [](const VehicleModel& v) -> Eigen::MatrixXd { return v.B(); },

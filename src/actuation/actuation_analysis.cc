@@ -94,9 +94,8 @@ ActuationAnalysis AnalyzeActuation(const ConfigMatrix& B, double tol) {
                             WrenchSymbol(c.pivot));
       }
     }
-    c.description = relations.empty()
-                        ? DofName(c.pivot) + " independently"
-                        : JoinAnd(names) + " only together: " + JoinAnd(relations);
+    c.description = relations.empty() ? DofName(c.pivot) + " independently"
+                                      : JoinAnd(names) + " only together: " + JoinAnd(relations);
     a.combinations.push_back(c);
   }
   for (int k = 0; k < 6; ++k) {
@@ -117,7 +116,8 @@ std::string ActuationAnalysis::Report() const {
     return names.empty() ? std::string("none") : JoinAnd(names);
   };
   std::string s;
-  s += "thrusters: " + std::to_string(num_thrusters) + ", rank of B: " + std::to_string(rank) + "\n";
+  s +=
+      "thrusters: " + std::to_string(num_thrusters) + ", rank of B: " + std::to_string(rank) + "\n";
   s += "actuated independently (h_OB): " + list(independent) + "\n";
   if (!combinations.empty()) {
     s += "actuated only in fixed combination: " + list(coupled) + "\n";

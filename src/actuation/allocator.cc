@@ -3,7 +3,9 @@
 namespace handy {
 
 ThrustAllocator::ThrustAllocator(const std::vector<Thruster>& thrusters)
-    : B_(ConfigurationMatrix(thrusters)), B_pinv_(PseudoInverse(B_)), B_pinv_T_(B_pinv_.transpose()) {
+    : B_(ConfigurationMatrix(thrusters)),
+      B_pinv_(PseudoInverse(B_)),
+      B_pinv_T_(B_pinv_.transpose()) {
   const auto n = static_cast<Eigen::Index>(thrusters.size());
   min_.resize(n);
   max_.resize(n);

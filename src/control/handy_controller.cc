@@ -14,7 +14,8 @@ HandySolution ResolveHandySolution(const VehicleModel& model, const HandyControl
       throw ConfigError("controller.solution",
                         std::string(kDofNames[static_cast<size_t>(i)]) +
                             " cannot compensate: it is not an actuated rotation of this vehicle "
-                            "(actuated: " + DofListString(s.h_OB) + "; rule 2)");
+                            "(actuated: " +
+                            DofListString(s.h_OB) + "; rule 2)");
     }
   }
   if (p.freed_rotations.isZero()) {

@@ -17,7 +17,8 @@ Eigen::Matrix4d ActuatedInverseInertia(const VehicleModel& model, const char* co
       throw ConfigError("vehicle.thrusters",
                         std::string("the ") + controller_name +
                             " baseline needs thrusters that actuate surge, heave, roll and yaw "
-                            "independently; this vehicle actuates " + DofListString(h));
+                            "independently; this vehicle actuates " +
+                            DofListString(h));
     }
   }
   Eigen::Matrix4d A;

@@ -40,8 +40,8 @@ void OpenLoopController::Validate(const std::vector<Thruster>& thrusters) const 
       throw ConfigError(key + ".t", "expected a finite time >= 0 [s], got " + Num(s.t));
     }
     if (i > 0 && !(s.t > steps_[i - 1].t)) {
-      throw ConfigError(key + ".t", "step times must increase strictly: " + Num(s.t) +
-                                        " s after " + Num(steps_[i - 1].t) + " s");
+      throw ConfigError(key + ".t", "step times must increase strictly: " + Num(s.t) + " s after " +
+                                        Num(steps_[i - 1].t) + " s");
     }
     const std::string fkey = constant ? key : key + ".forces";
     if (s.forces.size() != static_cast<Eigen::Index>(thrusters.size())) {

@@ -46,7 +46,8 @@ void ValidateSmcParams(const SmcParams& p) {
   RequirePositive(p.roll_lambda, "controller.roll_lambda", "1/s");
   RequirePositive(p.yaw_pole, "controller.yaw_pole", "rad/s");
   RequirePositive(p.design_speed, "controller.design_speed", "m/s");
-  if (!std::isfinite(p.yaw_cv)) throw ConfigError("controller.yaw_cv", "expected a finite value [rad/m]");
+  if (!std::isfinite(p.yaw_cv))
+    throw ConfigError("controller.yaw_cv", "expected a finite value [rad/m]");
   RequirePositive(p.lateral_saturation, "controller.lateral_saturation", "m");
   if (!(p.min_lateral_speed >= 0.0) || !std::isfinite(p.min_lateral_speed)) {
     throw ConfigError("controller.min_lateral_speed", "expected a finite value >= 0 [m/s]");
@@ -63,7 +64,8 @@ SlidingModeController::SlidingModeController(std::shared_ptr<const VehicleModel>
     : model_(std::move(model)), params_(p) {
   ValidateSmcParams(params_);
   ActuatedInverseInertia(*model_, "SMC");  // checks the actuated DOFs
-  const double c_v = params_.yaw_cv > 0.0 ? params_.yaw_cv : params_.yaw_pole / params_.design_speed;
+  const double c_v =
+      params_.yaw_cv > 0.0 ? params_.yaw_cv : params_.yaw_pole / params_.design_speed;
   yaw_ = YawSurfaceByPolePlacement(params_.yaw_pole, params_.design_speed,
                                    params_.tracking_point.x(), c_v);
   for (int j = 0; j < 4; ++j) Minv_Ea_.col(j) = model_->M_inv().col(kBaselineActuated[j]);

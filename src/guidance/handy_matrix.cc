@@ -46,8 +46,9 @@ void CheckDesignRules(const DofMask& h_OB, const DofMask& h_E, const Vector3& E)
   CheckBinary(h_E, "h_E");
   if (!E.allFinite()) throw ConfigError("tracking_point", "expected finite coordinates");
   if (E.isZero(0.0)) {
-    throw ConfigError("tracking_point", "rule 1 (section 4.3): the tracking point E must differ "
-                                        "from the body origin O_B, but E = [0, 0, 0]");
+    throw ConfigError("tracking_point",
+                      "rule 1 (section 4.3): the tracking point E must differ "
+                      "from the body origin O_B, but E = [0, 0, 0]");
   }
   std::vector<int> missing, freed;
   for (int i = 0; i < 6; ++i) {
@@ -57,8 +58,10 @@ void CheckDesignRules(const DofMask& h_OB, const DofMask& h_E, const Vector3& E)
                                    Dof(i) + " is required at E but not actuated");
     }
     if (act && !ctl && i < 3) {
-      throw ConfigError("h_E", "rule 2 (section 4.3): only angular velocities compensate; the "
-                               "actuated translation " + Dof(i) + " must stay controlled at E");
+      throw ConfigError("h_E",
+                        "rule 2 (section 4.3): only angular velocities compensate; the "
+                        "actuated translation " +
+                            Dof(i) + " must stay controlled at E");
     }
     if (ctl && !act) missing.push_back(i);
     if (act && !ctl) freed.push_back(i);
@@ -83,13 +86,16 @@ void CheckDesignRules(const DofMask& h_OB, const DofMask& h_E, const Vector3& E)
     bool ok = false;
     for (int j : missing) {
       const std::string r = reason(rot, j);
-      if (r.empty()) ok = true;
-      else if (why.empty()) why = r;
+      if (r.empty())
+        ok = true;
+      else if (why.empty())
+        why = r;
     }
     if (!ok) {
       if (missing.empty()) {
-        throw ConfigError("h_E", Dof(rot) + " is actuated but freed from control at E while no "
-                                            "translation needs compensating");
+        throw ConfigError("h_E", Dof(rot) +
+                                     " is actuated but freed from control at E while no "
+                                     "translation needs compensating");
       }
       throw ConfigError("h_E", why);
     }
@@ -99,22 +105,27 @@ void CheckDesignRules(const DofMask& h_OB, const DofMask& h_E, const Vector3& E)
     bool ok = false;
     for (int rot : freed) {
       const std::string r = reason(rot, j);
-      if (r.empty()) ok = true;
-      else if (why.empty()) why = r;
+      if (r.empty())
+        ok = true;
+      else if (why.empty())
+        why = r;
     }
     if (!ok) {
       if (freed.empty()) {
-        throw ConfigError("h_E", Dof(j) + " is required at E but not actuated, and no actuated "
-                                          "rotation is freed to compensate it (rule 2: a missing "
-                                          "translation needs an angular velocity)");
+        throw ConfigError("h_E", Dof(j) +
+                                     " is required at E but not actuated, and no actuated "
+                                     "rotation is freed to compensate it (rule 2: a missing "
+                                     "translation needs an angular velocity)");
       }
       throw ConfigError("h_E", why);
     }
   }
   if (freed.size() != missing.size()) {
-    throw ConfigError("h_E", "a solution frees exactly one actuated rotation per missing "
-                             "translation: " + std::to_string(freed.size()) + " freed for " +
-                                 std::to_string(missing.size()) + " missing");
+    throw ConfigError("h_E",
+                      "a solution frees exactly one actuated rotation per missing "
+                      "translation: " +
+                          std::to_string(freed.size()) + " freed for " +
+                          std::to_string(missing.size()) + " missing");
   }
 }
 
@@ -138,17 +149,20 @@ Matrix6 ExactHandyMatrix(const DofMask& h_OB, const DofMask& h_E, const Vector3&
   const Matrix6 T = TrackingTransform(E);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> A(n, n);
   for (Eigen::Index r = 0; r < n; ++r)
-    for (Eigen::Index c = 0; c < n; ++c) A(r, c) = T(rows[static_cast<size_t>(r)], cols[static_cast<size_t>(c)]);
+    for (Eigen::Index c = 0; c < n; ++c)
+      A(r, c) = T(rows[static_cast<size_t>(r)], cols[static_cast<size_t>(c)]);
   Eigen::FullPivLU<decltype(A)> lu(A);
   if (lu.rank() < n) {
-    throw ConfigError("tracking_point", "rule 1: the actuated DOFs cannot produce the DOFs "
-                                        "controlled at E from this tracking point (the restricted "
-                                        "T is singular)");
+    throw ConfigError("tracking_point",
+                      "rule 1: the actuated DOFs cannot produce the DOFs "
+                      "controlled at E from this tracking point (the restricted "
+                      "T is singular)");
   }
   const auto A_inv = lu.inverse();
   Matrix6 G = Matrix6::Zero();  // nu_c = G nu~_E
   for (Eigen::Index c = 0; c < n; ++c)
-    for (Eigen::Index r = 0; r < n; ++r) G(cols[static_cast<size_t>(c)], rows[static_cast<size_t>(r)]) = A_inv(c, r);
+    for (Eigen::Index r = 0; r < n; ++r)
+      G(cols[static_cast<size_t>(c)], rows[static_cast<size_t>(r)]) = A_inv(c, r);
   Matrix6 H = G * T;
   for (int k = 3; k < 6; ++k) {
     if (!On(h_E, k)) {
@@ -182,7 +196,8 @@ DofMask ParseDofList(const std::string& list, const std::string& key) {
     for (int i = 0; i < 6; ++i)
       if (t == kDofNames[static_cast<size_t>(i)]) idx = i;
     if (idx < 0) {
-      throw ConfigError(key, "unknown DOF '" + t + "'; expected surge, sway, heave, roll, pitch or yaw");
+      throw ConfigError(key,
+                        "unknown DOF '" + t + "'; expected surge, sway, heave, roll, pitch or yaw");
     }
     h(idx) = 1.0;
     any = true;

@@ -34,8 +34,7 @@ void KinematicGuidance::Evaluate(const Reference& ref, const Vector6& eta, const
   for (int i = 3; i < 6; ++i) e(i) = Ssa(e(i));
   e = m.cwiseProduct(e);
   // (14b): xi = eta_d_dot + Kp e + Ki chi.
-  const Vector6 xi =
-      m.cwiseProduct(ref.eta_dot + Kp_.cwiseProduct(e) + Ki_.cwiseProduct(chi));
+  const Vector6 xi = m.cwiseProduct(ref.eta_dot + Kp_.cwiseProduct(e) + Ki_.cwiseProduct(chi));
   // J⁻¹ = blockdiag(J1ᵀ, J2⁻¹), applied blockwise.
   const Matrix3 T2_inv = EulerRateMatrixInverse(c);
   Vector6 nu_tilde;

@@ -70,11 +70,11 @@ void LosGuidance::Evaluate(const Reference& ref, const Vector6& eta, const Vecto
   out->state_dot = LosGuidanceState{};
   switch (P.integral) {
     case LosIntegral::kNone:
-      chi_r = std::atan(-e / D);                        // LOSchi.m
+      chi_r = std::atan(-e / D);  // LOSchi.m
       chi_r_dot = -D * e_dot / (D * D + e * e);
       break;
     case LosIntegral::kIntegral: {
-      const double ei = e + P.ilos_gain * st.y_int;     // ILOSpsi.m
+      const double ei = e + P.ilos_gain * st.y_int;  // ILOSpsi.m
       const double y_int_dot = D * e / (D * D + ei * ei);
       chi_r = std::atan(-ei / D);
       chi_r_dot = -D * (e_dot + P.ilos_gain * y_int_dot) / (D * D + ei * ei);
@@ -82,7 +82,7 @@ void LosGuidance::Evaluate(const Reference& ref, const Vector6& eta, const Vecto
       break;
     }
     case LosIntegral::kAdaptive: {
-      chi_r = std::atan(-e / D);                        // ALOSpsi.m
+      chi_r = std::atan(-e / D);  // ALOSpsi.m
       chi_r_dot = -D * e_dot / (D * D + e * e);
       beta_hat = st.beta_hat;
       beta_hat_dot = P.alos_gain * D * e / std::sqrt(D * D + e * e);
@@ -109,8 +109,8 @@ void LosGuidance::Evaluate(const Reference& ref, const Vector6& eta, const Vecto
   // Speed law (section 1.3): closing rate of s_t exact with the 1/cos(chi_r) factor.
   const double U_t = ref.eta_dot.head<2>().norm();
   const double Ds = P.speed_lookahead;
-  double U_d = (U_t - P.speed_gain * s_t / std::sqrt(s_t * s_t + Ds * Ds)) *
-               std::sqrt(e * e + D * D) / D;
+  double U_d =
+      (U_t - P.speed_gain * s_t / std::sqrt(s_t * s_t + Ds * Ds)) * std::sqrt(e * e + D * D) / D;
   U_d = U_d < P.min_speed ? P.min_speed : (U_d > P.max_speed ? P.max_speed : U_d);
   out->speed_d = U_d;
 

@@ -184,7 +184,8 @@ SolutionSet EnumerateSolutions(const DofMask& h_OB, const DofMask& task, const V
     if (i < 3 && On(task, i) && !On(h_OB, i)) missing.push_back(i);
     if (i >= 3 && On(h_OB, i)) rotations.push_back(i);
     if (i >= 3 && On(task, i) && !On(h_OB, i)) {
-      set.reasons.push_back("rule 2: " + Dof(i) + " is required at E but not actuated, and only "
+      set.reasons.push_back("rule 2: " + Dof(i) +
+                            " is required at E but not actuated, and only "
                             "translations can be compensated");
     }
   }
@@ -204,12 +205,15 @@ SolutionSet EnumerateSolutions(const DofMask& h_OB, const DofMask& task, const V
     bool any = false;
     for (int rot : rotations) {
       const std::string o = PairObstacle(rot, j, E);
-      if (o.empty()) any = true;
-      else why.push_back(o);
+      if (o.empty())
+        any = true;
+      else
+        why.push_back(o);
     }
     if (any) continue;
     if (rotations.empty()) {
-      set.reasons.push_back(Dof(j) + " is missing and no rotation is actuated (rule 2: a missing "
+      set.reasons.push_back(Dof(j) +
+                            " is missing and no rotation is actuated (rule 2: a missing "
                             "translation needs an actuated angular velocity)");
     } else {
       std::string r = Dof(j) + " cannot be compensated by any actuated rotation: ";
@@ -226,8 +230,8 @@ SolutionSet EnumerateSolutions(const DofMask& h_OB, const DofMask& task, const V
     for (int j : missing) names.push_back(Dof(j));
     set.reasons.push_back("a solution frees one actuated rotation per missing translation: " +
                           std::to_string(missing.size()) + " missing (" + JoinAnd(names) +
-                          ") but only " + std::to_string(rotations.size()) +
-                          " actuated rotation" + (rotations.size() == 1 ? "" : "s"));
+                          ") but only " + std::to_string(rotations.size()) + " actuated rotation" +
+                          (rotations.size() == 1 ? "" : "s"));
     return set;
   }
   // Every subset of |missing| actuated rotations, every one-to-one assignment of it.
@@ -260,12 +264,14 @@ SolutionSet EnumerateSolutions(const DofMask& h_OB, const DofMask& task, const V
     std::vector<std::string> fnames;
     for (int r : freed) fnames.push_back(Dof(r));
     if (valid.empty()) {
-      failures.push_back("freeing " + JoinAnd(fnames) + ": no one-to-one assignment to the "
+      failures.push_back("freeing " + JoinAnd(fnames) +
+                         ": no one-to-one assignment to the "
                          "missing translations passes rules 1 and 3");
       continue;
     }
     if (std::abs(JointDeterminant(missing, freed, E)) < 1e-12 * std::max(1.0, E.squaredNorm())) {
-      failures.push_back("freeing " + JoinAnd(fnames) + ": rule 1 in full: the rotations cannot "
+      failures.push_back("freeing " + JoinAnd(fnames) +
+                         ": rule 1 in full: the rotations cannot "
                          "produce the missing translations independently ([S(E)] restricted to "
                          "them is singular; omega x E is always perpendicular to E)");
       continue;
@@ -288,9 +294,11 @@ SolutionSet EnumerateSolutions(const ActuationAnalysis& analysis, const DofMask&
   SolutionSet set = EnumerateSolutions(analysis.independent, task, E, min_lever);
   for (const auto& c : analysis.combinations) {
     bool touches_task = false;
-    for (int k = 0; k < 6; ++k) touches_task = touches_task || (c.coefficients(k) != 0.0 && On(task, k));
+    for (int k = 0; k < 6; ++k)
+      touches_task = touches_task || (c.coefficients(k) != 0.0 && On(task, k));
     if (!touches_task) continue;
-    set.notes.push_back(c.description + ": the Handy-matrix method does not apply to this "
+    set.notes.push_back(c.description +
+                        ": the Handy-matrix method does not apply to this "
                         "coupled set (h_OB is 0/1 per DOF), so it counts them as not actuated");
   }
   return set;
@@ -346,12 +354,14 @@ DofMask SelectSolution(const SolutionSet& set, const std::string& name, const st
       if (explanation) *explanation = "fully actuated for this task, no compensation needed";
       return DofMask::Zero();
     }
-    throw ConfigError(key, "the vehicle is fully actuated for this task, no compensation is "
-                           "needed: use 'none' or 'auto', not '" + name + "'");
+    throw ConfigError(key,
+                      "the vehicle is fully actuated for this task, no compensation is "
+                      "needed: use 'none' or 'auto', not '" +
+                          name + "'");
   }
   if (set.solutions.empty()) {
-    throw ConfigError(key, "no valid solution for this vehicle, task and tracking point: " +
-                               why_none());
+    throw ConfigError(key,
+                      "no valid solution for this vehicle, task and tracking point: " + why_none());
   }
   if (name == "auto") {
     const Solution& s = set.solutions.front();
@@ -372,8 +382,10 @@ DofMask SelectSolution(const SolutionSet& set, const std::string& name, const st
       return s.freed;
     }
   }
-  throw ConfigError(key, "'" + name + "' is not a valid solution for this vehicle, task and "
-                         "tracking point; valid: " + valid_names());
+  throw ConfigError(key, "'" + name +
+                             "' is not a valid solution for this vehicle, task and "
+                             "tracking point; valid: " +
+                             valid_names());
 }
 
 }  // namespace handy

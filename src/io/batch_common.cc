@@ -31,8 +31,8 @@ std::vector<std::string> SetOverrides(YamlReader& reader, const std::string& key
   for (const auto& kv : set) {
     const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
     if (k.empty() || k.find('=') != std::string::npos) {
-      throw reader.Error(key, "expected dotted keys such as controller.solution, got " +
-                                  DescribeNode(kv.first));
+      throw reader.Error(
+          key, "expected dotted keys such as controller.solution, got " + DescribeNode(kv.first));
     }
     overrides.push_back(k + "=" + FlowText(kv.second));
   }

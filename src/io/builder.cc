@@ -32,7 +32,8 @@ std::unique_ptr<Trajectory> BuildTrajectory(const Scenario& s) {
       p.ramp_time = t.ramp_time;
       return MakeStraightLine(p);
     }
-    if (t.kind != "seabed_scan") throw ConfigError("trajectory.kind", "unknown kind '" + t.kind + "'");
+    if (t.kind != "seabed_scan")
+      throw ConfigError("trajectory.kind", "unknown kind '" + t.kind + "'");
     SeabedScanParams p;
     p.rails = t.rails;
     p.rail_length = t.rail_length;
@@ -58,8 +59,7 @@ BuiltScenario BuildScenario(const Scenario& s) {
   try {
     b.model = std::make_shared<const VehicleModel>(s.vehicle.params);
   } catch (const ConfigError& e) {
-    throw InputError(s.vehicle.file.empty() ? (s.source ? s.source->file : s.name)
-                                            : s.vehicle.file,
+    throw InputError(s.vehicle.file.empty() ? (s.source ? s.source->file : s.name) : s.vehicle.file,
                      (s.vehicle.file.empty() ? "vehicle." : "") + e.key(), e.message());
   }
   b.trajectory = BuildTrajectory(s);

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "handy/actuation/actuation_analysis.h"
 #include "handy/common/error.h"
 #include "handy/common/text.h"
-#include "handy/actuation/actuation_analysis.h"
 #include "handy/guidance/handy_matrix.h"
 #include "handy/guidance/solutions.h"
 #include "handy/trajectory/trajectory.h"
@@ -35,16 +35,17 @@ void ParseHandy(YamlReader& r, ControllerConfig* c) {
       throw r.Error("solution", e.message() + ", or none, or auto; got '" + solution + "'");
     }
     if (p.freed_rotations.head<3>().any()) {
-      throw r.Error("solution", "expected rotations (roll, yaw, pitch, or a '+'-joined set) or "
-                                "none, got '" + solution + "'");
+      throw r.Error("solution",
+                    "expected rotations (roll, yaw, pitch, or a '+'-joined set) or "
+                    "none, got '" +
+                        solution + "'");
     }
     std::vector<std::string> names;
     for (int i = 3; i < 6; ++i)
       if (p.freed_rotations(i) != 0.0) names.emplace_back(kDofNames[static_cast<size_t>(i)]);
     c->handy_solution = Join(names, "+");
   }
-  const std::vector<std::string> task =
-      r.StringList("task", {"surge", "sway", "heave", "yaw"});
+  const std::vector<std::string> task = r.StringList("task", {"surge", "sway", "heave", "yaw"});
   try {
     p.task = ParseDofList(Join(task, ","), "controller.task");
   } catch (const ConfigError& e) {
@@ -76,7 +77,8 @@ SolutionSet HandySolutions(const ControllerConfig& c, const VehicleModel& model)
   return EnumerateSolutions(AnalyzeActuation(model.B()), c.handy.task, c.handy.tracking_point);
 }
 
-std::unique_ptr<Controller> BuildHandy(const ControllerConfig& c, const ControllerBuildContext& ctx) {
+std::unique_ptr<Controller> BuildHandy(const ControllerConfig& c,
+                                       const ControllerBuildContext& ctx) {
   HandyControllerParams p = c.handy;
   if (c.handy_solution == "auto") p.freed_rotations = ResolveSolution(c, *ctx.model).freed;
   try {
@@ -119,13 +121,15 @@ void ParseLos(YamlReader& r, ControllerConfig* c) {
   LosGuidanceParams& g = p.guidance;
   p.tracking_point = r.Vec3("tracking_point", p.tracking_point, {Sign::kAny, "m"});
   g.lookahead = r.Number("lookahead", g.lookahead, {Sign::kPositive, "m"});
-  g.vertical_lookahead = r.Number("vertical_lookahead", g.vertical_lookahead, {Sign::kPositive, "m"});
+  g.vertical_lookahead =
+      r.Number("vertical_lookahead", g.vertical_lookahead, {Sign::kPositive, "m"});
   g.speed_gain = r.Number("speed_gain", g.speed_gain, {Sign::kNonNegative, "m/s"});
   g.speed_lookahead = r.Number("speed_lookahead", g.speed_lookahead, {Sign::kPositive, "m"});
   g.measured_crab = r.Bool("measured_crab", g.measured_crab);
   const std::string integral = r.Choice("integral", "none", {"none", "ilos", "alos"});
-  g.integral = integral == "ilos" ? LosIntegral::kIntegral
-                                  : (integral == "alos" ? LosIntegral::kAdaptive : LosIntegral::kNone);
+  g.integral = integral == "ilos"
+                   ? LosIntegral::kIntegral
+                   : (integral == "alos" ? LosIntegral::kAdaptive : LosIntegral::kNone);
   g.ilos_gain = r.Number("ilos_gain", g.ilos_gain, {Sign::kNonNegative, "m/s"});
   g.alos_gain = r.Number("alos_gain", g.alos_gain, {Sign::kNonNegative, "rad/(m s)"});
   g.alos_bound = r.Number("alos_bound", g.alos_bound, {Sign::kPositive, "rad"});
@@ -178,8 +182,9 @@ void LosToYaml(const ControllerConfig& c, YAML::Node* n) {
 std::unique_ptr<Controller> BuildLos(const ControllerConfig& c, const ControllerBuildContext& ctx) {
   const auto* path_trajectory = dynamic_cast<const PathTrajectory*>(ctx.trajectory);
   if (!path_trajectory) {
-    throw ConfigError("controller.kind", "the los controller needs a path trajectory "
-                                         "(seabed_scan or straight_line)");
+    throw ConfigError("controller.kind",
+                      "the los controller needs a path trajectory "
+                      "(seabed_scan or straight_line)");
   }
   return std::make_unique<LosController>(
       ctx.model, std::make_shared<const Path>(path_trajectory->path()), c.los);
@@ -198,7 +203,8 @@ Eigen::Vector4d ParseSmcChannels(YamlReader& r, const char* key, const Eigen::Ve
                                  const char* units[4]) {
   Eigen::Vector4d v = fallback;
   if (auto m = r.OptionalMap(key)) {
-    for (int i = 0; i < 4; ++i) v(i) = m->Number(kSmcChannels[i], v(i), {Sign::kPositive, units[i]});
+    for (int i = 0; i < 4; ++i)
+      v(i) = m->Number(kSmcChannels[i], v(i), {Sign::kPositive, units[i]});
     m->Done();
   }
   return v;
@@ -223,7 +229,8 @@ void ParseSmc(YamlReader& r, ControllerConfig* c) {
   } else {
     p.yaw_cv = r.Number("yaw_cv", 0.0, {Sign::kNonNegative, "rad/m", false, "auto"});
   }
-  p.lateral_saturation = r.Number("lateral_saturation", p.lateral_saturation, {Sign::kPositive, "m"});
+  p.lateral_saturation =
+      r.Number("lateral_saturation", p.lateral_saturation, {Sign::kPositive, "m"});
   p.min_lateral_speed =
       r.Number("min_lateral_speed", p.min_lateral_speed, {Sign::kNonNegative, "m/s"});
   const char* gain_units[4] = {"m/s^2", "m/s^2", "rad/s^2", "rad/s^2"};
@@ -300,8 +307,7 @@ void ParseOpenLoop(YamlReader& r, ControllerConfig* c) {
       c->open_loop_steps.push_back(step);
     }
   }
-  c->open_loop_tracking_point =
-      r.Vec3("tracking_point", Vector3::Zero(), {Sign::kAny, "m"});
+  c->open_loop_tracking_point = r.Vec3("tracking_point", Vector3::Zero(), {Sign::kAny, "m"});
 }
 
 YAML::Node ForcesToYaml(const ThrustVector& u) {
@@ -390,7 +396,9 @@ std::unique_ptr<Controller> BuildController(const ControllerConfig& c,
   return Find(c.kind).build(c, ctx);
 }
 
-Vector3 ControllerTrackingPoint(const ControllerConfig& c) { return Find(c.kind).tracking_point(c); }
+Vector3 ControllerTrackingPoint(const ControllerConfig& c) {
+  return Find(c.kind).tracking_point(c);
+}
 
 std::string ControllerSolutionName(const ControllerConfig& c) { return Find(c.kind).solution(c); }
 

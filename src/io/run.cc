@@ -66,7 +66,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   r.metrics = ComputeMetrics(r.samples, r.dt, scenario.simulation.metrics_from);
   r.metrics.steps = sim->step_index();
   r.metrics.sim_time_s = sim->time();
-  r.steps_per_second = r.wall_time_s > 0.0 ? static_cast<double>(r.metrics.steps) / r.wall_time_s : 0.0;
+  r.steps_per_second =
+      r.wall_time_s > 0.0 ? static_cast<double>(r.metrics.steps) / r.wall_time_s : 0.0;
   return r;
 }
 
@@ -97,7 +98,8 @@ void WriteTimeseriesCsv(const RunResult& r, const fs::path& file) {
     for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.error(i));
     const Vector6 eta_E = TrackingPointPose(s.eta, EulerTrig(s.eta.tail<3>()), r.tracking_point);
     for (int i = 0; i < 3; ++i) fmt::format_to(out, ",{}", eta_E(i));
-    for (Eigen::Index k = 0; k < s.control.u.size(); ++k) fmt::format_to(out, ",{}", s.control.u(k));
+    for (Eigen::Index k = 0; k < s.control.u.size(); ++k)
+      fmt::format_to(out, ",{}", s.control.u(k));
     for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.control.tau(i));
     for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.control.nu_c(i));
     fmt::format_to(out, ",{}\n", s.control.saturated ? 1 : 0);

@@ -160,9 +160,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     if (IsVehicleOverride(o.key) && croot["vehicle"].IsScalar()) {
       inlined = RelativeTo(path, croot["vehicle"].Scalar());
       if (!fs::is_regular_file(inlined)) {
-        throw InputError(path, "vehicle", "expected a vehicle file, got '" +
-                                              croot["vehicle"].Scalar() + "': " + inlined +
-                                              " does not exist");
+        throw InputError(path, "vehicle",
+                         "expected a vehicle file, got '" + croot["vehicle"].Scalar() +
+                             "': " + inlined + " does not exist");
       }
       root["vehicle"] = LoadYamlFile(inlined);
       break;
@@ -172,7 +172,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   return Parse(root, source, inlined);
 }
 
-std::string ResolvedScenarioYaml(const Scenario& s) { return ResolvedScenarioYaml(s, BuildScenario(s)); }
+std::string ResolvedScenarioYaml(const Scenario& s) {
+  return ResolvedScenarioYaml(s, BuildScenario(s));
+}
 
 std::string ResolvedScenarioYaml(const Scenario& s, const BuiltScenario& built) {
   YAML::Node n(YAML::NodeType::Map);

@@ -42,8 +42,7 @@ std::string DescribeRunError(const StudyRun& run, size_t i, const InputError& e)
       if (!KeyUnder(e.key(), OverrideKey(run.overrides[k]))) continue;
       const std::string& origin = run.override_origins[k];
       if (origin == "--set") {
-        return fmt::format("--set {}: {} (in run {} '{}')", e.key(), e.message(), i,
-                           run.label);
+        return fmt::format("--set {}: {} (in run {} '{}')", e.key(), e.message(), i, run.label);
       }
       return fmt::format("{} ('{}'): {}: {}", origin, run.label, e.key(), e.message());
     }
@@ -77,8 +76,10 @@ Study LoadStudy(const std::string& path, const std::vector<std::string>& cli_ove
   study.file = path;
   study.name = r.String("name");
   if (!IsFolderName(study.name)) {
-    throw r.Error("name", "expected a name usable as a folder name (letters, digits, _ - . +), "
-                          "got '" + study.name + "'");
+    throw r.Error("name",
+                  "expected a name usable as a folder name (letters, digits, _ - . +), "
+                  "got '" +
+                      study.name + "'");
   }
   study.description = r.String("description", "");
   const fs::path dir = fs::path(path).parent_path();
@@ -96,8 +97,10 @@ Study LoadStudy(const std::string& path, const std::vector<std::string>& cli_ove
     StudyRun run;
     run.label = rr.String("label");
     if (!IsFolderName(run.label)) {
-      throw rr.Error("label", "expected a label usable as a folder name (letters, digits, "
-                              "_ - . +; at most 64), got '" + run.label + "'");
+      throw rr.Error("label",
+                     "expected a label usable as a folder name (letters, digits, "
+                     "_ - . +; at most 64), got '" +
+                         run.label + "'");
     }
     if (!labels.insert(run.label).second) {
       throw rr.Error("label", "duplicate label '" + run.label + "' (each run needs its own)");
@@ -110,8 +113,9 @@ Study LoadStudy(const std::string& path, const std::vector<std::string>& cli_ove
     } else if (!base.empty()) {
       run.scenario_file = base;
     } else {
-      throw rr.Error("scenario", "expected a scenario file (the run has none and the study "
-                                 "has no base)");
+      throw rr.Error("scenario",
+                     "expected a scenario file (the run has none and the study "
+                     "has no base)");
     }
     const std::vector<std::string> run_set = SetOverrides(rr, "set");
     run.expect_failure = rr.Choice("expect", "finished", {"finished", "failed"}) == "failed";
@@ -250,10 +254,11 @@ std::string ComparisonMarkdown(const Study& study, const StudyResult& result) {
       "tracking point E (e = eta_d - eta_E); peak roll and pitch are the vehicle's attitude.\n\n",
       study.file, result.runs.size(), n_finished,
       result.ok() ? "every run as expected" : "SOME RUNS FAILED", result.wall_time_s);
-  md += "| run | controller | status | peak e_x [mm] | peak e_y [mm] | peak e_z [mm] | "
-        "RMS e_x [mm] | RMS e_y [mm] | RMS e_z [mm] | peak yaw error [deg] | peak roll [deg] | "
-        "peak pitch [deg] | peak thrust [N] | thrust effort [N^2 s] | simulated [s] | "
-        "wall time [s] |\n";
+  md +=
+      "| run | controller | status | peak e_x [mm] | peak e_y [mm] | peak e_z [mm] | "
+      "RMS e_x [mm] | RMS e_y [mm] | RMS e_z [mm] | peak yaw error [deg] | peak roll [deg] | "
+      "peak pitch [deg] | peak thrust [N] | thrust effort [N^2 s] | simulated [s] | "
+      "wall time [s] |\n";
   md += "|---|---|---|";
   for (int k = 0; k < 13; ++k) md += "---:|";  // numbers right-aligned
   md += "\n";
@@ -265,13 +270,12 @@ std::string ComparisonMarkdown(const Study& study, const StudyResult& result) {
       continue;
     }
     const Metrics& m = o.result.metrics;
-    md += fmt::format(
-        " {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-        Num(1e3 * m.max_abs_e_x_m), Num(1e3 * m.max_abs_e_y_m), Num(1e3 * m.max_abs_e_z_m),
-        Num(1e3 * m.rms_e_x_m), Num(1e3 * m.rms_e_y_m), Num(1e3 * m.rms_e_z_m),
-        Num(m.max_abs_e_psi_deg), Num(m.max_abs_phi_deg), Num(m.max_abs_theta_deg),
-        Num(m.max_thruster_force_N), Num(m.thrust_effort_N2s, 1), Num(m.sim_time_s),
-        Num(o.result.wall_time_s));
+    md += fmt::format(" {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      Num(1e3 * m.max_abs_e_x_m), Num(1e3 * m.max_abs_e_y_m),
+                      Num(1e3 * m.max_abs_e_z_m), Num(1e3 * m.rms_e_x_m), Num(1e3 * m.rms_e_y_m),
+                      Num(1e3 * m.rms_e_z_m), Num(m.max_abs_e_psi_deg), Num(m.max_abs_phi_deg),
+                      Num(m.max_abs_theta_deg), Num(m.max_thruster_force_N),
+                      Num(m.thrust_effort_N2s, 1), Num(m.sim_time_s), Num(o.result.wall_time_s));
   }
   std::string failures, notes;
   for (const StudyRunOutcome& o : result.runs) {
@@ -281,7 +285,8 @@ std::string ComparisonMarkdown(const Study& study, const StudyResult& result) {
     }
     if (!o.note.empty()) notes += fmt::format("- **{}**: {}\n", o.label, o.note);
   }
-  if (!failures.empty()) md += "\nFailed runs (the numbers above cover the run up to the failure):\n\n" + failures;
+  if (!failures.empty())
+    md += "\nFailed runs (the numbers above cover the run up to the failure):\n\n" + failures;
   if (!notes.empty()) md += "\nNotes:\n\n" + notes;
   md += "\nRuns (scenario file and overrides, in the order applied):\n\n";
   for (size_t i = 0; i < study.runs.size(); ++i) {

@@ -42,8 +42,9 @@ void CheckDottedKey(const YamlReader& r, const std::string& key) {
   try {
     ParseOverride(key + "=0");
   } catch (const InputError&) {
-    throw r.Error(key, "expected a dotted scenario key such as trajectory.speed or "
-                       "initial.E_offset");
+    throw r.Error(key,
+                  "expected a dotted scenario key such as trajectory.speed or "
+                  "initial.E_offset");
   }
   if (key.find(';') != std::string::npos) throw r.Error(key, "a key cannot hold ';'");
 }
@@ -129,9 +130,9 @@ InputError SweepInputError(const Sweep& sweep, const SweepRun& run, const InputE
       if (origin == "--set") return InputError("--set", e.key(), e.message() + " (" + which + ")");
       const std::string key = origin == "set" ? "set." + okey : origin;
       const std::string detail = e.key() != okey ? e.key() + ": " : "";
-      return InputError(sweep.file, key,
-                        fmt::format("{}{} ({}: --set {})", detail, e.message(), which,
-                                    run.overrides[k]));
+      return InputError(
+          sweep.file, key,
+          fmt::format("{}{} ({}: --set {})", detail, e.message(), which, run.overrides[k]));
     }
   }
   return InputError(sweep.file, "base", fmt::format("{} ({})", e.what(), which));
@@ -266,9 +267,7 @@ size_t Sweep::GridPoints() const {
   return n;
 }
 
-size_t Sweep::SamplesPerPoint() const {
-  return monte_carlo.samples == 0 ? 1 : monte_carlo.samples;
-}
+size_t Sweep::SamplesPerPoint() const { return monte_carlo.samples == 0 ? 1 : monte_carlo.samples; }
 
 std::vector<std::string> SweepRun::ReproducingOverrides() const {
   std::vector<std::string> out;
@@ -278,8 +277,8 @@ std::vector<std::string> SweepRun::ReproducingOverrides() const {
 }
 
 size_t SweepResult::Finished() const {
-  return static_cast<size_t>(
-      std::count_if(runs.begin(), runs.end(), [](const SweepRunOutcome& o) { return o.finished(); }));
+  return static_cast<size_t>(std::count_if(runs.begin(), runs.end(),
+                                           [](const SweepRunOutcome& o) { return o.finished(); }));
 }
 
 Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_overrides) {
@@ -291,20 +290,24 @@ Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_ove
   sweep.file = path;
   sweep.name = r.String("name");
   if (!IsFolderName(sweep.name)) {
-    throw r.Error("name", "expected a name usable as a folder name (letters, digits, _ - . +; "
-                          "at most 64), got '" + sweep.name + "'");
+    throw r.Error("name",
+                  "expected a name usable as a folder name (letters, digits, _ - . +; "
+                  "at most 64), got '" +
+                      sweep.name + "'");
   }
   sweep.description = r.String("description", "");
   const fs::path dir = fs::path(path).parent_path();
   const std::string base = r.String("base");
   sweep.base = fs::path(base).is_absolute() ? fs::path(base).lexically_normal().string()
                                             : (dir / base).lexically_normal().string();
-  if (!fs::is_regular_file(sweep.base)) throw r.Error("base", "no such scenario file: " + sweep.base);
+  if (!fs::is_regular_file(sweep.base))
+    throw r.Error("base", "no such scenario file: " + sweep.base);
   sweep.set = SetOverrides(r, "set");
   for (const std::string& kv : sweep.set) {
     if (kv.find(';') != std::string::npos) {
-      throw r.Error("set." + OverrideKey(kv), "a value cannot hold ';' (the separator of the "
-                                              "overrides column of runs.csv)");
+      throw r.Error("set." + OverrideKey(kv),
+                    "a value cannot hold ';' (the separator of the "
+                    "overrides column of runs.csv)");
     }
   }
 
@@ -344,7 +347,8 @@ Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_ove
         if (numbers) components = value.size();
       }
       if (numeric_lists) {
-        for (size_t j = 0; j < components; ++j) axis.columns.push_back(fmt::format("{}[{}]", key, j));
+        for (size_t j = 0; j < components; ++j)
+          axis.columns.push_back(fmt::format("{}[{}]", key, j));
         for (size_t v = 0; v < values.size(); ++v) {
           std::vector<std::string> row;
           for (size_t j = 0; j < components; ++j) row.push_back(values[v][j].Scalar());
@@ -381,8 +385,9 @@ Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_ove
       CheckDottedKey(u, key);
       for (const SweepGridAxis& a : sweep.grid) {
         if (KeyUnder(key, a.key) || KeyUnder(a.key, key)) {
-          throw u.Error(key, "also swept by grid." + a.key + " (a key is either on the grid or "
-                             "drawn, not both)");
+          throw u.Error(key, "also swept by grid." + a.key +
+                                 " (a key is either on the grid or "
+                                 "drawn, not both)");
         }
       }
       sweep.monte_carlo.uniform.push_back(ParseUniform(u, key, u.Get(key)));
@@ -396,8 +401,9 @@ Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_ove
   r.Done();
 
   if (sweep.grid.empty() && sweep.monte_carlo.samples == 0) {
-    throw r.Error("grid", "expected a grid of values or a monte_carlo section (or both); the "
-                          "sweep has neither");
+    throw r.Error("grid",
+                  "expected a grid of values or a monte_carlo section (or both); the "
+                  "sweep has neither");
   }
   const size_t total = CappedProduct(sweep.GridPoints(), sweep.SamplesPerPoint());
   if (total > kMaxSweepRuns) {
@@ -534,9 +540,9 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
       }
       if (options.progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(++done, runs.size(),
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                             .count());
+        options.progress(
+            ++done, runs.size(),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
     }
   };
@@ -688,13 +694,15 @@ std::string SweepSummaryMarkdown(const Sweep& sweep, const std::vector<SweepRun>
       md += fmt::format("{}`{}`", k ? ", " : "", sweep.cli_overrides[k]);
     md += ".\n\n";
   }
-  md += "Each number is a peak over one run: errors of the tracking point E (e = eta_d - "
-        "eta_E), the position error being the largest of the x, y and z peaks; roll is the "
-        "vehicle's attitude. Mean, standard deviation (sample, n - 1), min and max are taken "
-        "over the finished runs of each group; `runs.csv` has every run.\n\n";
+  md +=
+      "Each number is a peak over one run: errors of the tracking point E (e = eta_d - "
+      "eta_E), the position error being the largest of the x, y and z peaks; roll is the "
+      "vehicle's attitude. Mean, standard deviation (sample, n - 1), min and max are taken "
+      "over the finished runs of each group; `runs.csv` has every run.\n\n";
   const size_t xyz = 3, thrust = 6;  // indices in SweepQuantities()
-  md += "| group | runs | finished | peak position error [mm] mean | std | max | peak thrust [N] "
-        "mean | std | max | worst run |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  md +=
+      "| group | runs | finished | peak position error [mm] mean | std | max | peak thrust [N] "
+      "mean | std | max | worst run |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const SweepGroup& g : groups) {
     const SweepStat& e = g.stats[xyz];
     const SweepStat& t = g.stats[thrust];
@@ -720,10 +728,11 @@ std::string SweepSummaryMarkdown(const Sweep& sweep, const std::vector<SweepRun>
                       ReproduceCommand(sweep, runs[g.worst]));
   }
   if (const SweepGroup* w = WorstGroup(groups, result); w && groups.size() > 1) {
-    md += fmt::format("\n## Worst run of the sweep\n\nRun {} ({}), peak position error {} mm:\n\n"
-                      "    {}\n",
-                      w->worst, w->label, Num(PeakPositionErrorMm(result.runs[w->worst].metrics)),
-                      ReproduceCommand(sweep, runs[w->worst]));
+    md += fmt::format(
+        "\n## Worst run of the sweep\n\nRun {} ({}), peak position error {} mm:\n\n"
+        "    {}\n",
+        w->worst, w->label, Num(PeakPositionErrorMm(result.runs[w->worst].metrics)),
+        ReproduceCommand(sweep, runs[w->worst]));
   }
   if (FailedCount(result) > 0) {
     constexpr size_t kListed = 50;
@@ -856,7 +865,8 @@ std::string ResolvedSweepYaml(const Sweep& sweep) {
     header += "# No monte_carlo: one run per grid point.\n";
   }
   for (const std::string& kv : sweep.cli_overrides)
-    header += "# Command-line override (every run, after the grid and the draws): --set " + kv + "\n";
+    header +=
+        "# Command-line override (every run, after the grid and the draws): --set " + kv + "\n";
   return header + EmitYaml(n);
 }
 

@@ -20,8 +20,10 @@ Matrix3 ReadInertia(YamlReader& r, double m) {
     std::string given;
     for (const char* k : {"shape", "diagonal", "matrix"})
       if (r.Has(k)) given += std::string(given.empty() ? "" : " and ") + k;
-    throw r.Error("", "expected exactly one of shape (cylinder | box | ellipsoid), diagonal or "
-                      "matrix, got " + (given.empty() ? std::string("none") : given));
+    throw r.Error("",
+                  "expected exactly one of shape (cylinder | box | ellipsoid), diagonal or "
+                  "matrix, got " +
+                      (given.empty() ? std::string("none") : given));
   }
   Matrix3 I = Matrix3::Zero();
   if (has_diag) {
@@ -32,7 +34,8 @@ Matrix3 ReadInertia(YamlReader& r, double m) {
       if (!(I(i, i) > 0.0)) {
         throw r.Error(fmt::format("matrix[{}][{}]", i, i),
                       fmt::format("expected a number > 0 [kg m^2] (a diagonal moment of "
-                                  "inertia), got {}", I(i, i)));
+                                  "inertia), got {}",
+                                  I(i, i)));
       }
     }
   } else {
@@ -78,13 +81,14 @@ Thruster ReadThruster(YamlReader& r) {
   t.name = r.String("name");
   t.position = r.Vec3("position", {Sign::kAny, "m"});
   const Vector3 d = r.Vec3("direction", {Sign::kAny, ""});
-  if (!(d.norm() > 1e-9)) throw r.Expected("direction", "a non-zero direction vector", r.Get("direction"));
+  if (!(d.norm() > 1e-9))
+    throw r.Expected("direction", "a non-zero direction vector", r.Get("direction"));
   t.direction = UnitDirection(d);
   t.min_force = r.Number("min", -kInf, {Sign::kAny, "N", true});
   t.max_force = r.Number("max", kInf, {Sign::kAny, "N", true});
   if (t.min_force > t.max_force) {
-    throw r.Error("min", fmt::format("expected min <= max, got min = {} N, max = {} N",
-                                     t.min_force, t.max_force));
+    throw r.Error("min", fmt::format("expected min <= max, got min = {} N, max = {} N", t.min_force,
+                                     t.max_force));
   }
   r.Done();
   return t;
@@ -140,7 +144,8 @@ VehicleSpec ParseVehicle(YamlReader& r) {
     p.buoyancy = r.Number("buoyancy", {Sign::kNonNegative, "N"});
   }
   p.munk_moment = r.Bool("munk_moment", true);
-  for (YamlReader& t : r.MapList("thrusters", 1, kMaxThrusters)) p.thrusters.push_back(ReadThruster(t));
+  for (YamlReader& t : r.MapList("thrusters", 1, kMaxThrusters))
+    p.thrusters.push_back(ReadThruster(t));
   r.Done();
   try {
     ValidateVehicleParams(p);

@@ -67,8 +67,9 @@ void SetAt(YAML::Node node, const std::vector<std::string>& parts, size_t i,
       throw InputError("--set", o.key, "bad list index " + part);
     }
     if (idx >= node.size()) {
-      throw InputError("--set", o.key, fmt::format("index {} is out of range (the list has {} items)",
-                                                   idx, node.size()));
+      throw InputError(
+          "--set", o.key,
+          fmt::format("index {} is out of range (the list has {} items)", idx, node.size()));
     }
     if (i + 1 == parts.size()) {
       node[idx] = value;
@@ -78,7 +79,8 @@ void SetAt(YAML::Node node, const std::vector<std::string>& parts, size_t i,
     return;
   }
   if (!node.IsMap()) {
-    const std::string parent = i == 0 ? "the document" : so_far.substr(0, so_far.size() - part.size() - 1);
+    const std::string parent =
+        i == 0 ? "the document" : so_far.substr(0, so_far.size() - part.size() - 1);
     throw InputError("--set", o.key, parent + " is not a map, got " + DescribeNode(node));
   }
   if (i + 1 == parts.size()) {
@@ -103,10 +105,18 @@ std::string JoinKeys(const std::vector<std::string>& keys) {
 std::string NumberSpec::Describe() const {
   std::string s;
   switch (sign) {
-    case Sign::kAny: s = allow_infinite ? "a number" : "a finite number"; break;
-    case Sign::kPositive: s = "a number > 0"; break;
-    case Sign::kNonNegative: s = "a number >= 0"; break;
-    case Sign::kNonPositive: s = "a number <= 0"; break;
+    case Sign::kAny:
+      s = allow_infinite ? "a number" : "a finite number";
+      break;
+    case Sign::kPositive:
+      s = "a number > 0";
+      break;
+    case Sign::kNonNegative:
+      s = "a number >= 0";
+      break;
+    case Sign::kNonPositive:
+      s = "a number <= 0";
+      break;
   }
   if (!unit.empty()) s += fmt::format(" [{}]", unit);
   if (!or_word.empty()) s += fmt::format(" or {}", or_word);
@@ -117,10 +127,14 @@ bool NumberSpec::Accepts(double x) const {
   if (std::isnan(x)) return false;
   if (std::isinf(x) && !allow_infinite) return false;
   switch (sign) {
-    case Sign::kAny: return true;
-    case Sign::kPositive: return x > 0.0;
-    case Sign::kNonNegative: return x >= 0.0;
-    case Sign::kNonPositive: return x <= 0.0;
+    case Sign::kAny:
+      return true;
+    case Sign::kPositive:
+      return x > 0.0;
+    case Sign::kNonNegative:
+      return x >= 0.0;
+    case Sign::kNonPositive:
+      return x <= 0.0;
   }
   return false;
 }
@@ -132,7 +146,8 @@ Override ParseOverride(const std::string& text) {
   }
   Override o{text.substr(0, eq), text.substr(eq + 1)};
   if (SplitKey(o.key).empty()) {
-    throw InputError("--set", o.key, "expected a dotted key such as controller.K or thrusters[0].max");
+    throw InputError("--set", o.key,
+                     "expected a dotted key such as controller.K or thrusters[0].max");
   }
   return o;
 }
@@ -142,7 +157,8 @@ void ApplyOverride(YAML::Node root, const Override& o) {
   try {
     value = YAML::Load(o.value);
   } catch (const YAML::Exception& e) {
-    throw InputError("--set", o.key, "the value is not valid YAML (" + e.msg + "), got '" + o.value + "'");
+    throw InputError("--set", o.key,
+                     "the value is not valid YAML (" + e.msg + "), got '" + o.value + "'");
   }
   if (o.value.empty()) value = YAML::Node(YAML::NodeType::Null);
   const std::vector<std::string> parts = SplitKey(o.key);
@@ -161,11 +177,12 @@ YAML::Node LoadYamlFile(const std::string& path) {
   try {
     root = YAML::Load(text.str());
   } catch (const YAML::ParserException& e) {
-    throw InputError(path, "", fmt::format("line {}, column {}: {}", e.mark.line + 1,
-                                           e.mark.column + 1, e.msg));
+    throw InputError(
+        path, "", fmt::format("line {}, column {}: {}", e.mark.line + 1, e.mark.column + 1, e.msg));
   }
   if (!root.IsMap()) {
-    throw InputError(path, "", "expected a map of keys (KEY: VALUE lines), got " + DescribeNode(root));
+    throw InputError(path, "",
+                     "expected a map of keys (KEY: VALUE lines), got " + DescribeNode(root));
   }
   return root;
 }
@@ -183,12 +200,16 @@ bool ScalarNumber(const YAML::Node& n, double* x) {
 std::string DescribeNode(const YAML::Node& n) {
   if (!n.IsDefined()) return "nothing";
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "nothing (null)";
+    case YAML::NodeType::Null:
+      return "nothing (null)";
     case YAML::NodeType::Scalar:
       return n.Tag() == "!" ? "the string '" + n.Scalar() + "'" : n.Scalar();
-    case YAML::NodeType::Sequence: return fmt::format("a list of {} items", n.size());
-    case YAML::NodeType::Map: return "a map";
-    default: return "nothing";
+    case YAML::NodeType::Sequence:
+      return fmt::format("a list of {} items", n.size());
+    case YAML::NodeType::Map:
+      return "a map";
+    default:
+      return "nothing";
   }
 }
 
@@ -352,8 +373,10 @@ Matrix3 YamlReader::Mat3(const std::string& key, const NumberSpec& spec) {
   Matrix3 m;
   for (int r = 0; r < 3; ++r) {
     const YAML::Node row = n[r];
-    if (!row.IsSequence() || row.size() != 3) throw Expected(fmt::format("{}[{}]", key, r), what, row);
-    for (int c = 0; c < 3; ++c) m(r, c) = ParseNumber(fmt::format("{}[{}][{}]", key, r, c), row[c], spec);
+    if (!row.IsSequence() || row.size() != 3)
+      throw Expected(fmt::format("{}[{}]", key, r), what, row);
+    for (int c = 0; c < 3; ++c)
+      m(r, c) = ParseNumber(fmt::format("{}[{}][{}]", key, r, c), row[c], spec);
   }
   return m;
 }
@@ -415,8 +438,8 @@ void YamlReader::Done() {
       // Named as the user sees the tree: a vehicle file's top level is "vehicle".
       std::string label = source_->override_prefix + path_;
       if (!label.empty() && label.back() == '.') label.pop_back();
-      const std::string where = label.empty() ? "valid keys at the top level"
-                                              : "valid keys under " + label;
+      const std::string where =
+          label.empty() ? "valid keys at the top level" : "valid keys under " + label;
       throw Error(key, "unknown key (" + where + ": " + JoinKeys(known_) + ")");
     }
   }

@@ -58,8 +58,8 @@ StabilityReport CheckStaticStability(const VehicleModel& model, double speed,
     s.stable = s.at_speed > scale;
     if (actuated(s.dof) != 0.0 || s.stable) continue;
     const std::string name(kDofNames[static_cast<size_t>(s.dof)]);
-    std::string w = name + " is not actuated and not statically stable at " +
-                    Number(speed) + " m/s: stiffness " + Number(s.at_speed) + " N m/rad";
+    std::string w = name + " is not actuated and not statically stable at " + Number(speed) +
+                    " m/s: stiffness " + Number(s.at_speed) + " N m/rad";
     if (s.at_rest <= scale) {
       w += " (no restoring moment even at rest: k(0) = " + Number(s.at_rest) + " N m/rad)";
     } else {
@@ -96,8 +96,8 @@ std::optional<std::string> LeverArmWarning(const Vector3& E, int rotation, int t
          kCoord[k] + " = " + Number(E(k)) + " m, shorter than " + Number(min_lever) +
          " m: the tracking point is close to the " +
          std::string(kDofNames[static_cast<size_t>(rotation)]) + " axis, so the rotation rate " +
-         "asked for is 1/|" + kCoord[k] + "| = " + Number(1.0 / lever) +
-         " rad/s per m/s of " + std::string(kDofNames[static_cast<size_t>(translation)]);
+         "asked for is 1/|" + kCoord[k] + "| = " + Number(1.0 / lever) + " rad/s per m/s of " +
+         std::string(kDofNames[static_cast<size_t>(translation)]);
 }
 
 }  // namespace handy

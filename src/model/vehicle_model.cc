@@ -44,7 +44,8 @@ Matrix6 CoriolisMatrix(const Matrix6& M, const Vector6& nu) {
 
 void ValidateVehicleParams(const VehicleParams& p) {
   if (!std::isfinite(p.mass) || p.mass <= 0.0) {
-    throw ConfigError("mass", "expected a positive finite mass [kg], got " + std::to_string(p.mass));
+    throw ConfigError("mass",
+                      "expected a positive finite mass [kg], got " + std::to_string(p.mass));
   }
   if (!AllFinite(p.r_G)) throw ConfigError("center_of_gravity", "expected finite coordinates");
   if (!AllFinite(p.r_B)) throw ConfigError("center_of_buoyancy", "expected finite coordinates");
@@ -55,37 +56,50 @@ void ValidateVehicleParams(const VehicleParams& p) {
   {
     Eigen::SelfAdjointEigenSolver<Matrix3> es(p.inertia_G);
     if (es.eigenvalues().minCoeff() <= 0.0) {
-      throw ConfigError("inertia", "the inertia matrix must be positive definite (smallest "
-                                   "eigenvalue " + std::to_string(es.eigenvalues().minCoeff()) + ")");
+      throw ConfigError("inertia",
+                        "the inertia matrix must be positive definite (smallest "
+                        "eigenvalue " +
+                            std::to_string(es.eigenvalues().minCoeff()) + ")");
     }
   }
   if (!AllFinite(p.added_mass)) throw ConfigError("added_mass", "expected finite values");
   if (!AllFinite(p.linear_damping)) throw ConfigError("damping.linear", "expected finite values");
-  if (!AllFinite(p.quadratic_damping)) throw ConfigError("damping.quadratic", "expected finite values");
+  if (!AllFinite(p.quadratic_damping))
+    throw ConfigError("damping.quadratic", "expected finite values");
   for (int i = 0; i < 6; ++i) {
     if (p.linear_damping(i) > 0.0) {
-      throw ConfigError("damping.linear", "coefficients are Fossen's X_u..N_r and must be <= 0 "
-                                          "(dissipative); got " + std::to_string(p.linear_damping(i)) +
-                                          " for " + std::string(kDofNames[i]));
+      throw ConfigError("damping.linear",
+                        "coefficients are Fossen's X_u..N_r and must be <= 0 "
+                        "(dissipative); got " +
+                            std::to_string(p.linear_damping(i)) + " for " +
+                            std::string(kDofNames[i]));
     }
     if (p.quadratic_damping(i) > 0.0) {
-      throw ConfigError("damping.quadratic", "coefficients are Fossen's X_uu..N_rr and must be <= 0 "
-                                             "(dissipative); got " + std::to_string(p.quadratic_damping(i)) +
-                                             " for " + std::string(kDofNames[i]));
+      throw ConfigError("damping.quadratic",
+                        "coefficients are Fossen's X_uu..N_rr and must be <= 0 "
+                        "(dissipative); got " +
+                            std::to_string(p.quadratic_damping(i)) + " for " +
+                            std::string(kDofNames[i]));
     }
   }
-  if (!std::isfinite(p.weight) || p.weight < 0.0) throw ConfigError("weight", "expected a finite weight >= 0 [N]");
-  if (!std::isfinite(p.buoyancy) || p.buoyancy < 0.0) throw ConfigError("buoyancy", "expected a finite buoyancy >= 0 [N]");
-  const Matrix6 M = RigidBodyMassMatrix(p.mass, p.r_G, p.inertia_G) - Matrix6(p.added_mass.asDiagonal());
+  if (!std::isfinite(p.weight) || p.weight < 0.0)
+    throw ConfigError("weight", "expected a finite weight >= 0 [N]");
+  if (!std::isfinite(p.buoyancy) || p.buoyancy < 0.0)
+    throw ConfigError("buoyancy", "expected a finite buoyancy >= 0 [N]");
+  const Matrix6 M =
+      RigidBodyMassMatrix(p.mass, p.r_G, p.inertia_G) - Matrix6(p.added_mass.asDiagonal());
   Eigen::SelfAdjointEigenSolver<Matrix6> es(M);
   if (es.eigenvalues().minCoeff() <= 0.0) {
-    throw ConfigError("added_mass", "the mass matrix M = M_RB + M_A is not positive definite "
-                                    "(smallest eigenvalue " + std::to_string(es.eigenvalues().minCoeff()) +
-                                    "); added-mass coefficients X_udot..N_rdot are usually <= 0");
+    throw ConfigError("added_mass",
+                      "the mass matrix M = M_RB + M_A is not positive definite "
+                      "(smallest eigenvalue " +
+                          std::to_string(es.eigenvalues().minCoeff()) +
+                          "); added-mass coefficients X_udot..N_rdot are usually <= 0");
   }
   if (p.thrusters.empty()) throw ConfigError("thrusters", "a vehicle needs at least one thruster");
   if (p.thrusters.size() > static_cast<size_t>(kMaxThrusters)) {
-    throw ConfigError("thrusters", "at most " + std::to_string(kMaxThrusters) + " thrusters are supported");
+    throw ConfigError("thrusters",
+                      "at most " + std::to_string(kMaxThrusters) + " thrusters are supported");
   }
   std::set<std::string> names;
   for (size_t k = 0; k < p.thrusters.size(); ++k) {
@@ -93,16 +107,19 @@ void ValidateVehicleParams(const VehicleParams& p) {
     if (!t.name.empty() && !names.insert(t.name).second) {
       throw ConfigError(ThrusterKey(k, t, "name"), "duplicate thruster name '" + t.name + "'");
     }
-    if (!AllFinite(t.position)) throw ConfigError(ThrusterKey(k, t, "position"), "expected finite coordinates");
+    if (!AllFinite(t.position))
+      throw ConfigError(ThrusterKey(k, t, "position"), "expected finite coordinates");
     if (!AllFinite(t.direction) || t.direction.norm() < 1e-9) {
-      throw ConfigError(ThrusterKey(k, t, "direction"), "expected a finite, non-zero direction vector");
+      throw ConfigError(ThrusterKey(k, t, "direction"),
+                        "expected a finite, non-zero direction vector");
     }
     if (std::isnan(t.min_force) || std::isnan(t.max_force)) {
       throw ConfigError(ThrusterKey(k, t, "min"), "limits must be numbers (NaN given)");
     }
     if (t.min_force > t.max_force) {
       throw ConfigError(ThrusterKey(k, t, "min"), "min (" + std::to_string(t.min_force) +
-                                                      ") is greater than max (" + std::to_string(t.max_force) + ")");
+                                                      ") is greater than max (" +
+                                                      std::to_string(t.max_force) + ")");
     }
     for (size_t j = 0; j < k; ++j) {
       const Thruster& o = p.thrusters[j];
@@ -116,8 +133,9 @@ void ValidateVehicleParams(const VehicleParams& p) {
     }
   }
   if (ActuatedDofs(ConfigurationMatrix(p.thrusters)).sum() == 0.0) {
-    throw ConfigError("thrusters", "the thrusters actuate no DOF independently (every unit wrench "
-                                   "is outside the range of B)");
+    throw ConfigError("thrusters",
+                      "the thrusters actuate no DOF independently (every unit wrench "
+                      "is outside the range of B)");
   }
 }
 

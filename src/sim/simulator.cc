@@ -14,11 +14,12 @@ constexpr const char* kStateNames[12] = {"x", "y", "z", "phi", "theta", "psi",
                                          "u", "v", "w", "p",   "q",     "r"};
 }
 
-Simulator::Simulator(const VehicleModel& model, Controller& controller, const Trajectory& trajectory,
-                     const SimulationConfig& config)
+Simulator::Simulator(const VehicleModel& model, Controller& controller,
+                     const Trajectory& trajectory, const SimulationConfig& config)
     : model_(model), controller_(controller), trajectory_(trajectory), config_(config) {
   if (!(config_.dt > 0.0) || !std::isfinite(config_.dt)) {
-    throw ConfigError("simulation.dt", "expected a time step > 0 [s], got " + std::to_string(config_.dt));
+    throw ConfigError("simulation.dt",
+                      "expected a time step > 0 [s], got " + std::to_string(config_.dt));
   }
   if (std::isnan(config_.duration) || std::isinf(config_.duration)) {
     throw ConfigError("simulation.duration", "expected a finite duration [s]");
@@ -26,15 +27,19 @@ Simulator::Simulator(const VehicleModel& model, Controller& controller, const Tr
   if (!config_.eta0.allFinite()) throw ConfigError("initial", "the initial pose is not finite");
   if (std::abs(config_.eta0(4)) > config_.max_pitch) {  // J2 (eq. 2c) is singular at ±90 deg
     char buf[160];
-    std::snprintf(buf, sizeof buf, "the initial pitch (%.2f deg) is beyond the Euler-angle limit "
-                  "of ±%.1f deg (J2 of eq. 2c is singular at ±90 deg)", Deg(config_.eta0(4)),
-                  Deg(config_.max_pitch));
+    std::snprintf(buf, sizeof buf,
+                  "the initial pitch (%.2f deg) is beyond the Euler-angle limit "
+                  "of ±%.1f deg (J2 of eq. 2c is singular at ±90 deg)",
+                  Deg(config_.eta0(4)), Deg(config_.max_pitch));
     throw ConfigError("initial.attitude_deg", buf);
   }
-  if (!config_.nu0.allFinite()) throw ConfigError("initial.nu", "the initial velocity is not finite");
-  if (!config_.current_ned.allFinite()) throw ConfigError("environment.current", "the current is not finite");
+  if (!config_.nu0.allFinite())
+    throw ConfigError("initial.nu", "the initial velocity is not finite");
+  if (!config_.current_ned.allFinite())
+    throw ConfigError("environment.current", "the current is not finite");
   tracking_point_ = config_.tracking_point.value_or(controller_.tracking_point());
-  if (!tracking_point_.allFinite()) throw ConfigError("tracking_point", "expected finite coordinates [m]");
+  if (!tracking_point_.allFinite())
+    throw ConfigError("tracking_point", "expected finite coordinates [m]");
   duration_ = config_.duration > 0.0 ? config_.duration : trajectory_.duration();
   num_steps_ = static_cast<long>(std::ceil(duration_ / config_.dt - 1e-9));
   if (num_steps_ < 1) throw ConfigError("simulation.duration", "the run has no step");
@@ -66,7 +71,8 @@ SimulationStatus Simulator::Check(double t) noexcept {
     char buf[160];
     std::snprintf(buf, sizeof buf,
                   "t = %.3f s: pitch reached %.2f deg, at the Euler-angle singularity of J2 "
-                  "(eq. 2c, theta = ±90 deg)", t, Deg(x_(4)));
+                  "(eq. 2c, theta = ±90 deg)",
+                  t, Deg(x_(4)));
     message_ = buf;
     return SimulationStatus::kSingularAttitude;
   }
@@ -76,12 +82,15 @@ SimulationStatus Simulator::Check(double t) noexcept {
   if (pos > config_.max_position || vel > config_.max_velocity) {
     char buf[192];
     if (vel > config_.max_velocity) {
-      std::snprintf(buf, sizeof buf, "t = %.3f s: the state diverged (%s = %.3g, above the "
-                    "bound %.3g)", t, kStateNames[6 + fastest], x_(6 + fastest),
-                    config_.max_velocity);
+      std::snprintf(buf, sizeof buf,
+                    "t = %.3f s: the state diverged (%s = %.3g, above the "
+                    "bound %.3g)",
+                    t, kStateNames[6 + fastest], x_(6 + fastest), config_.max_velocity);
     } else {
-      std::snprintf(buf, sizeof buf, "t = %.3f s: the state diverged (|position| = %.3g m, "
-                    "above the bound %.3g m)", t, pos, config_.max_position);
+      std::snprintf(buf, sizeof buf,
+                    "t = %.3f s: the state diverged (|position| = %.3g m, "
+                    "above the bound %.3g m)",
+                    t, pos, config_.max_position);
     }
     message_ = buf;
     return SimulationStatus::kDiverged;
@@ -106,8 +115,10 @@ SimulationStatus Simulator::Step(Sample* s) noexcept {
   for (Eigen::Index i = 0; i < s->control.u.size(); ++i) {
     if (!std::isfinite(s->control.u(i))) {
       char buf[128];
-      std::snprintf(buf, sizeof buf, "t = %.3f s: the controller returned a non-finite thrust "
-                    "(thruster %ld = %g)", t_, static_cast<long>(i), s->control.u(i));
+      std::snprintf(buf, sizeof buf,
+                    "t = %.3f s: the controller returned a non-finite thrust "
+                    "(thruster %ld = %g)",
+                    t_, static_cast<long>(i), s->control.u(i));
       message_ = buf;
       return SimulationStatus::kNonFinite;
     }

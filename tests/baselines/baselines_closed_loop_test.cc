@@ -61,10 +61,11 @@ const Case kCases[] = {
 };
 
 void PrintResult(const char* name, const TaskResult& r) {
-  std::printf("%-5s e_max = [%.4f %.4f %.4f] m, e_psi %.2f deg (turns %.2f), roll %.2f deg, "
-              "pitch %.2f deg, peak thrust %.3f N, effort %.1f N^2 s, rail ends:",
-              name, r.max_e[0], r.max_e[1], r.max_e[2], r.max_e_psi_deg, r.max_e_psi_turns_deg,
-              r.max_roll_deg, r.max_pitch_deg, r.peak_thrust, r.effort);
+  std::printf(
+      "%-5s e_max = [%.4f %.4f %.4f] m, e_psi %.2f deg (turns %.2f), roll %.2f deg, "
+      "pitch %.2f deg, peak thrust %.3f N, effort %.1f N^2 s, rail ends:",
+      name, r.max_e[0], r.max_e[1], r.max_e[2], r.max_e_psi_deg, r.max_e_psi_turns_deg,
+      r.max_roll_deg, r.max_pitch_deg, r.peak_thrust, r.effort);
   for (double e : r.rail_end_error) std::printf(" %.4f", e);
   std::printf(" m\n");
 }

@@ -21,8 +21,11 @@ using handy::testing::WriteFile;
 
 std::string ScenarioText(const std::string& controller) {
   return "name: baseline\n"
-         "vehicle: " + std::string(HANDY_SOURCE_DIR) + "/vehicles/rsm.yaml\n"
-         "controller:\n" + controller +
+         "vehicle: " +
+         std::string(HANDY_SOURCE_DIR) +
+         "/vehicles/rsm.yaml\n"
+         "controller:\n" +
+         controller +
          "trajectory: {kind: seabed_scan}\n"
          "simulation: {dt: 0.01, duration: 3}\n";
 }

@@ -145,7 +145,7 @@ TEST_F(LosGuidanceTest, LookaheadAngleAtTheCrossTrackErrorOfE) {
     State(Vector3(4.0, e, 2.0), 0.0, 0.25, &eta, &nu);
     LosGuidanceOutput out;
     g.Evaluate(ref, eta, nu, LosGuidanceState{}, &out);
-    EXPECT_NEAR(out.cross_track, e, 1e-12);  // at E, not at the body origin
+    EXPECT_NEAR(out.cross_track, e, 1e-12);                      // at E, not at the body origin
     EXPECT_NEAR(out.psi_d, std::atan(-e / p.lookahead), 1e-12);  // ±45 deg at e = ±Delta
   }
 }
@@ -184,7 +184,7 @@ TEST_F(LosGuidanceTest, ArcLengthLeadOnATurnAndRateFeedForward) {
   g.Evaluate(Target(s1 + 0.25 * kPi * kR - 0.2), eta, nu, LosGuidanceState{}, &out);
   EXPECT_NEAR(out.cross_track, 0.0, 1e-9);
   EXPECT_NEAR(out.along_track_lead, 0.2, 1e-9);  // along the arc, not the chord
-  EXPECT_NEAR(out.r_d, 0.25 / kR, 1e-9);          // chi_p_dot = kappa * station rate
+  EXPECT_NEAR(out.r_d, 0.25 / kR, 1e-9);         // chi_p_dot = kappa * station rate
 }
 
 TEST_F(LosGuidanceTest, DepthRateTowardTheTargetDepth) {
@@ -195,8 +195,10 @@ TEST_F(LosGuidanceTest, DepthRateTowardTheTargetDepth) {
     LosGuidanceOutput out;
     g.Evaluate(Target(4.0), eta, nu, LosGuidanceState{}, &out);
     EXPECT_NEAR(out.vertical_error, h, 1e-12);
-    if (h != 0.0) EXPECT_LT(out.z_dot_d * h, 0.0);  // too deep: go up
-    else EXPECT_NEAR(out.z_dot_d, 0.0, 1e-12);
+    if (h != 0.0)
+      EXPECT_LT(out.z_dot_d * h, 0.0);  // too deep: go up
+    else
+      EXPECT_NEAR(out.z_dot_d, 0.0, 1e-12);
   }
 }
 

@@ -26,12 +26,12 @@ inline std::shared_ptr<PathTrajectory> BaselineScan() {
 
 struct TaskResult {
   SimulationStatus status = SimulationStatus::kRunning;
-  double max_e[3] = {0, 0, 0};   ///< [m] peak |e_x|, |e_y|, |e_z| over the whole run
-  double max_e_psi_deg = 0.0;    ///< peak |e_psi| over the run
+  double max_e[3] = {0, 0, 0};       ///< [m] peak |e_x|, |e_y|, |e_z| over the whole run
+  double max_e_psi_deg = 0.0;        ///< peak |e_psi| over the run
   double max_e_psi_turns_deg = 0.0;  ///< peak |e_psi| while the reference is on a turn
   double max_roll_deg = 0.0, max_pitch_deg = 0.0;
-  double peak_thrust = 0.0;      ///< [N] max |u_k| over the run
-  double effort = 0.0;           ///< [N^2 s] integral of the sum of squared thrusts
+  double peak_thrust = 0.0;  ///< [N] max |u_k| over the run
+  double effort = 0.0;       ///< [N^2 s] integral of the sum of squared thrusts
   /// [m] peak horizontal+vertical error norm of E over the last 5 s of each rail after the
   /// first (index 0: rail 2, ...).
   std::vector<double> rail_end_error;
@@ -44,9 +44,9 @@ inline TaskResult RunPaperTask(Controller& controller, const PathTrajectory& tra
                                std::vector<Sample>* log_out = nullptr) {
   static const auto model = RsmModel();
   SimulationConfig sc;
-  sc.eta0 = BodyPoseFromTrackingPoint(Vector3(traj.Evaluate(0.0).eta.x(),
-                                              traj.Evaluate(0.0).eta.y(), traj.depth()),
-                                      Vector3(0, 0, traj.Evaluate(0.0).eta(5)), kPaperE);
+  sc.eta0 = BodyPoseFromTrackingPoint(
+      Vector3(traj.Evaluate(0.0).eta.x(), traj.Evaluate(0.0).eta.y(), traj.depth()),
+      Vector3(0, 0, traj.Evaluate(0.0).eta(5)), kPaperE);
   sc.nu0 << traj.time_law().speed, 0, 0, 0, 0, 0;
   sc.current_ned = current_ned;
   sc.tracking_point = kPaperE;

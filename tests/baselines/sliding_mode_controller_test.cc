@@ -41,7 +41,7 @@ TEST(SmcSurfaces, ErrorsOfEInTheReferenceFrameWithSigns) {
     smc.Surfaces(in, Eigen::Vector4d::Zero(), &s);
     EXPECT_NEAR(s.e.y(), 0.1 * side, 1e-12);  // starboard positive
     EXPECT_NEAR(s.e.x(), 0.0, 1e-12);
-    EXPECT_NEAR(s.e.z(), 0.05, 1e-12);        // too deep: positive (e~ = p_E - p_E,d)
+    EXPECT_NEAR(s.e.z(), 0.05, 1e-12);  // too deep: positive (e~ = p_E - p_E,d)
     EXPECT_NEAR(s.e_psi, 0.0, 1e-12);
   }
 }
@@ -79,11 +79,10 @@ TEST(SmcSurfaces, SigmaDotIsAffineInTheActuatedWrench) {
       ControlInput in = InputAt(*traj, t, rng.Vec3(-0.1, 0.1), rng.Uniform(-0.2, 0.2));
       in.eta(3) = rng.Uniform(-0.2, 0.2);
       in.eta(4) = rng.Uniform(-0.2, 0.2);
-      in.nu << 0.25 + rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05),
-          rng.Uniform(-0.05, 0.05), rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1),
-          rng.Uniform(-0.1, 0.1);
-      const Eigen::Vector4d I(rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1),
-                              rng.Uniform(-0.1, 0.1));
+      in.nu << 0.25 + rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05),
+          rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1);
+      const Eigen::Vector4d I(rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1),
+                              rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1));
       const Eigen::Vector4d tau_a(rng.Uniform(-5, 5), rng.Uniform(-5, 5), rng.Uniform(-1, 1),
                                   rng.Uniform(-1, 1));
       Vector6 tau = Vector6::Zero();

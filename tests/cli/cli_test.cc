@@ -42,7 +42,8 @@ TEST_P(BadInput, ClearMessageExitCode2NoOutput) {
   const CliResult r = RunCli(args);
   EXPECT_EQ(r.exit_code, 2) << c.what << "\n" << r.err;
   std::string expected = c.expected;
-  if (const size_t at = expected.find("FILE"); at != std::string::npos) expected.replace(at, 4, scenario);
+  if (const size_t at = expected.find("FILE"); at != std::string::npos)
+    expected.replace(at, 4, scenario);
   EXPECT_EQ(r.err, "handy: error: " + expected + "\n") << c.what;
   EXPECT_FALSE(fs::exists(out)) << c.what;
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()),
@@ -56,41 +57,63 @@ const std::string kDtZero = kBase + "simulation: {dt: 0}\n";
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInput,
     ::testing::Values(
-        BadRun{"missing file", {}, "missing", "FILE: cannot read the file (No such file or directory)"},
-        BadRun{"missing key", {}, "vehicle: x.yaml\ncontroller: {solution: roll}\n",
+        BadRun{"missing file",
+               {},
+               "missing",
+               "FILE: cannot read the file (No such file or directory)"},
+        BadRun{"missing key",
+               {},
+               "vehicle: x.yaml\ncontroller: {solution: roll}\n",
                "FILE: name: missing required key"},
-        BadRun{"unknown key", {}, kUnknownKey.c_str(),
+        BadRun{"unknown key",
+               {},
+               kUnknownKey.c_str(),
                "FILE: speed: unknown key (valid keys at the top level: name, description, vehicle, "
                "controller, trajectory, environment, initial, simulation)"},
-        BadRun{"wrong type", {"--set", "trajectory.rails=three"}, "",
+        BadRun{"wrong type",
+               {"--set", "trajectory.rails=three"},
+               "",
                "--set trajectory.rails: expected an integer >= 1, got three"},
-        BadRun{"negative mass", {"--set", "vehicle.mass=-3"}, "",
+        BadRun{"negative mass",
+               {"--set", "vehicle.mass=-3"},
+               "",
                "--set vehicle.mass: expected a number > 0 [kg], got -3"},
-        BadRun{"negative inertia", {"--set", "vehicle.inertia={diagonal: [0.1, 0.6, -0.6]}"}, "",
+        BadRun{"negative inertia",
+               {"--set", "vehicle.inertia={diagonal: [0.1, 0.6, -0.6]}"},
+               "",
                "--set vehicle.inertia.diagonal[2]: expected a number > 0 [kg m^2], got -0.6"},
-        BadRun{"non-PD mass matrix", {"--set", "vehicle.added_mass=[-1.88,-18.8,-18.8,0,-0.564,25]"}, "",
+        BadRun{"non-PD mass matrix",
+               {"--set", "vehicle.added_mass=[-1.88,-18.8,-18.8,0,-0.564,25]"},
+               "",
                "--set vehicle.added_mass: the mass matrix M = M_RB + M_A is not positive definite "
-               "(smallest eigenvalue -24.392250); added-mass coefficients X_udot..N_rdot are usually <= 0"},
-        BadRun{"dt <= 0 in the file", {}, kDtZero.c_str(),
+               "(smallest eigenvalue -24.392250); added-mass coefficients X_udot..N_rdot are "
+               "usually <= 0"},
+        BadRun{"dt <= 0 in the file",
+               {},
+               kDtZero.c_str(),
                "FILE: simulation.dt: expected a number > 0 [s], got 0"},
-        BadRun{"NaN", {"--set", "controller.Kp=.nan"}, "",
+        BadRun{"NaN",
+               {"--set", "controller.Kp=.nan"},
+               "",
                "--set controller.Kp: expected a number > 0 [1/s], got .nan"},
-        BadRun{"unknown --set key", {"--set", "controller.foo=1"}, "",
+        BadRun{"unknown --set key",
+               {"--set", "controller.foo=1"},
+               "",
                "--set controller.foo: unknown key (valid keys under controller: kind, solution, "
                "task, tracking_point, K, Kp, Ki, exact_H)"}));
 
 TEST(Cli, NumericallyFailingRunExits3WithTimeAndVariable) {
   TempDir dir;
-  const CliResult r = RunCli({"run", "scenarios/paper-hp.yaml", "--out", dir / "out", "--set",
-                              "controller.K=1e300"});
+  const CliResult r = RunCli(
+      {"run", "scenarios/paper-hp.yaml", "--out", dir / "out", "--set", "controller.K=1e300"});
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(r.err,
             "handy: error: run paper-hp failed: t = 0.020 s: the state became non-finite "
             "(x = -nan); nothing was written\n");
   EXPECT_TRUE(fs::is_empty(dir.path()));
   // A large step diverges instead; also stops, says when, and writes nothing.
-  const CliResult big = RunCli({"run", "scenarios/paper-hp.yaml", "--out", dir / "out", "--set",
-                                "simulation.dt=2"});
+  const CliResult big =
+      RunCli({"run", "scenarios/paper-hp.yaml", "--out", dir / "out", "--set", "simulation.dt=2"});
   EXPECT_EQ(big.exit_code, 3);
   EXPECT_NE(big.err.find("failed: t = "), std::string::npos) << big.err;
   EXPECT_TRUE(fs::is_empty(dir.path()));
@@ -99,7 +122,7 @@ TEST(Cli, NumericallyFailingRunExits3WithTimeAndVariable) {
 TEST(Cli, RunWritesFolderAndRefusesToOverwriteWithoutForce) {
   TempDir dir;
   const std::string out = dir / "hp";
-  const std::vector<std::string> args = {"run", "scenarios/paper-hp.yaml", "--out", out,
+  const std::vector<std::string> args = {"run",   "scenarios/paper-hp.yaml", "--out", out,
                                          "--set", "simulation.duration=5"};
   const CliResult first = RunCli(args);
   ASSERT_EQ(first.exit_code, 0) << first.err;
@@ -111,7 +134,8 @@ TEST(Cli, RunWritesFolderAndRefusesToOverwriteWithoutForce) {
 
   const CliResult again = RunCli(args);
   EXPECT_EQ(again.exit_code, 2);
-  EXPECT_EQ(again.err, "handy: error: " + out + ": the output folder is not empty; use --force to replace it\n");
+  EXPECT_EQ(again.err, "handy: error: " + out +
+                           ": the output folder is not empty; use --force to replace it\n");
 
   // A failing run with --force leaves the old folder as it was.
   const std::string before = testing::ReadFile(fs::path(out) / "metrics.json");
@@ -125,12 +149,15 @@ TEST(Cli, RunWritesFolderAndRefusesToOverwriteWithoutForce) {
   const CliResult replaced = RunCli(forced);
   EXPECT_EQ(replaced.exit_code, 0) << replaced.err;
   EXPECT_EQ(replaced.out, "");  // --quiet
-  EXPECT_NE(testing::ReadFile(fs::path(out) / "metrics.json").find("\"steps\": 600"), std::string::npos);
+  EXPECT_NE(testing::ReadFile(fs::path(out) / "metrics.json").find("\"steps\": 600"),
+            std::string::npos);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
 
   // The resolved scenario reproduces the run's metrics exactly (wall time aside).
   const std::string out2 = dir / "again";
-  ASSERT_EQ(RunCli({"run", (fs::path(out) / "scenario.yaml").string(), "--out", out2, "-q"}).exit_code, 0);
+  ASSERT_EQ(
+      RunCli({"run", (fs::path(out) / "scenario.yaml").string(), "--out", out2, "-q"}).exit_code,
+      0);
   const auto strip = [](std::string t) {
     for (const char* key : {"\"wall_time_s\"", "\"steps_per_second\""}) {
       const size_t a = t.find(key);
@@ -160,27 +187,33 @@ TEST(Cli, HelpSaysWhatEachCommandDoesWithAnExample) {
 }
 
 TEST(Cli, MatrixShowsTheHandyMatrixOfEq22) {
-  const CliResult hp = RunCli({"matrix", "--vehicle", "vehicles/rsm.yaml", "--task",
-                               "surge,sway,heave,yaw", "--compensate", "roll", "--point", "0.2,0,0.2"});
+  const CliResult hp =
+      RunCli({"matrix", "--vehicle", "vehicles/rsm.yaml", "--task", "surge,sway,heave,yaw",
+              "--compensate", "roll", "--point", "0.2,0,0.2"});
   ASSERT_EQ(hp.exit_code, 0) << hp.err;
-  EXPECT_NE(hp.out.find("h_OB, actuated at O_B (eq. 23): [1 0 1 1 0 1]"), std::string::npos) << hp.out;
+  EXPECT_NE(hp.out.find("h_OB, actuated at O_B (eq. 23): [1 0 1 1 0 1]"), std::string::npos)
+      << hp.out;
   EXPECT_NE(hp.out.find("h_E,  controlled at E  (eq. 23): [1 1 1 0 0 1]"), std::string::npos);
   // H_p: the roll row takes -1/e_z = -5 from the sway column (eq. 22).
   EXPECT_NE(hp.out.find("    roll         0        -5         0         1         0         0"),
-            std::string::npos) << hp.out;
+            std::string::npos)
+      << hp.out;
   const CliResult hr = RunCli({"matrix", "--scenario", "scenarios/paper-hr.yaml"});
   ASSERT_EQ(hr.exit_code, 0) << hr.err;
   EXPECT_NE(hr.out.find("     yaw         0         5         0         0         0         1"),
-            std::string::npos) << hr.out;
+            std::string::npos)
+      << hr.out;
   // A design rule broken: E on the roll axis's plane (e_z = 0) cannot make sway by rolling.
-  const CliResult bad = RunCli({"matrix", "--vehicle", "vehicles/rsm.yaml", "--compensate", "roll",
-                                "--point", "0.2,0,0"});
+  const CliResult bad = RunCli(
+      {"matrix", "--vehicle", "vehicles/rsm.yaml", "--compensate", "roll", "--point", "0.2,0,0"});
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("handy: error: no Handy matrix for this task: rule 1"), std::string::npos) << bad.err;
-  const CliResult bad_point = RunCli({"matrix", "--vehicle", "vehicles/rsm.yaml", "--compensate", "roll",
-                                      "--point", "0.2,zero"});
+  EXPECT_NE(bad.err.find("handy: error: no Handy matrix for this task: rule 1"), std::string::npos)
+      << bad.err;
+  const CliResult bad_point = RunCli(
+      {"matrix", "--vehicle", "vehicles/rsm.yaml", "--compensate", "roll", "--point", "0.2,zero"});
   EXPECT_EQ(bad_point.exit_code, 2);
-  EXPECT_EQ(bad_point.err, "handy: error: --point: expected three numbers ex,ey,ez [m], got '0.2,zero'\n");
+  EXPECT_EQ(bad_point.err,
+            "handy: error: --point: expected three numbers ex,ey,ez [m], got '0.2,zero'\n");
 }
 
 }  // namespace

@@ -51,8 +51,8 @@ void ExpectPenrose(const ConfigMatrix& B, double tol) {
   EXPECT_LT((BP - BP.transpose()).norm(), tol);
   EXPECT_LT((PB - PB.transpose()).norm(), tol);
   // The pseudo-inverse is unique: an independent (orthogonal-decomposition) one must agree.
-  const Eigen::MatrixXd ref = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(Bd)
-                                  .pseudoInverse();
+  const Eigen::MatrixXd ref =
+      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(Bd).pseudoInverse();
   EXPECT_LT((Pd - ref).norm(), tol * (1.0 + ref.norm()));
 }
 
@@ -75,7 +75,8 @@ TEST(Actuation, ColumnsAreDirectionAndMoment) {
   // Column k = [d_k; r_k x d_k], with d normalised (implementation-notes section 3).
   Rng rng(31);
   std::vector<Thruster> t;
-  for (int k = 0; k < 7; ++k) t.push_back({"T" + std::to_string(k), rng.Vec3(-1, 1), rng.Vec3(-1, 1)});
+  for (int k = 0; k < 7; ++k)
+    t.push_back({"T" + std::to_string(k), rng.Vec3(-1, 1), rng.Vec3(-1, 1)});
   const ConfigMatrix B = ConfigurationMatrix(t);
   for (int k = 0; k < 7; ++k) {
     const Vector3 d = t[static_cast<size_t>(k)].direction.normalized();
@@ -108,8 +109,7 @@ TEST(Actuation, ActuatedDofsOfOtherLayouts) {
   EXPECT_EQ(ActuatedDofs(ConfigurationMatrix({{"T", {-0.3, 0, 0}, {1, 0, 0}}})),
             (DofMask() << 1, 0, 0, 0, 0, 0).finished());
   // Off the centre line it couples surge and yaw: neither alone is in range(B).
-  EXPECT_EQ(ActuatedDofs(ConfigurationMatrix({{"T", {-0.3, 0.2, 0}, {1, 0, 0}}})),
-            DofMask::Zero());
+  EXPECT_EQ(ActuatedDofs(ConfigurationMatrix({{"T", {-0.3, 0.2, 0}, {1, 0, 0}}})), DofMask::Zero());
 }
 
 TEST(Actuation, AllocationReproducesWrenchesInRange) {

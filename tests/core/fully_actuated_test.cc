@@ -36,8 +36,8 @@ double AnalyticError(double e0, double Kp, double Ki, double t) {
 }
 
 struct Deviation {
-  double max_dev = 0.0;   // max over t, DOF of |e_sim - e_analytic|
-  double final_err = 0.0; // max |e| at the end
+  double max_dev = 0.0;    // max over t, DOF of |e_sim - e_analytic|
+  double final_err = 0.0;  // max |e| at the end
 };
 
 Deviation RunFullyActuated(double dt) {
@@ -80,8 +80,10 @@ Deviation RunFullyActuated(double dt) {
 TEST(FullyActuated, TrackingErrorFollowsTheLinearClosedLoop) {
   const Deviation d1 = RunFullyActuated(0.01);
   const Deviation d2 = RunFullyActuated(0.005);
-  std::printf("max |e - e_analytic| over 20 s: %.3e (dt 0.01), %.3e (dt 0.005), ratio %.2f; "
-              "final |e| %.2e\n", d1.max_dev, d2.max_dev, d1.max_dev / d2.max_dev, d1.final_err);
+  std::printf(
+      "max |e - e_analytic| over 20 s: %.3e (dt 0.01), %.3e (dt 0.005), ratio %.2f; "
+      "final |e| %.2e\n",
+      d1.max_dev, d2.max_dev, d1.max_dev / d2.max_dev, d1.final_err);
   // The zero-order hold and the Euler integral are first order in dt. Size: at the start nu_c
   // changes at about Kp^2 |e0| (e' = -Kp e0, decaying at rate Kp), the held control lags it by
   // about dt/2, for about 1/Kp: a position deviation of about dt Kp |e0| / 2 = 0.012 m at

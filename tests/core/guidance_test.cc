@@ -104,9 +104,8 @@ RecordedDerivativeError MeasureRecorded(const DofMask& freed, double dt) {
     // sees the integral's slope (e_{k-1} + e_k) / 2 where nu_c_dot uses e_k: an O(dt) share
     // P J⁻¹ (h_E Ki (e_{k-1} - e_k) / 2). What remains is O(dt^2).
     const Vector6 de = sol.h_E.cwiseProduct(log[k - 1].error - log[k].error);
-    const Vector6 euler_share =
-        P * KinematicMatrixInverse(EulerTrig(log[k].eta.tail<3>())) *
-        (params.Ki.cwiseProduct(de) / 2.0);
+    const Vector6 euler_share = P * KinematicMatrixInverse(EulerTrig(log[k].eta.tail<3>())) *
+                                (params.Ki.cwiseProduct(de) / 2.0);
     r.raw = std::max(r.raw, (fd - analytic).cwiseAbs().maxCoeff());
     r.corrected = std::max(r.corrected, (fd - euler_share - analytic).cwiseAbs().maxCoeff());
     r.peak_nu_c_dot = std::max(r.peak_nu_c_dot, analytic.cwiseAbs().maxCoeff());
@@ -116,13 +115,14 @@ RecordedDerivativeError MeasureRecorded(const DofMask& freed, double dt) {
 
 TEST(Guidance, RecordedNuCDotMatchesTheRecordedNuCAlongThePaperTask) {
   for (const auto& [name, freed] : {std::pair{"H_p", testing::RollCompensation()},
-                                   std::pair{"H_r", testing::YawCompensation()}}) {
+                                    std::pair{"H_r", testing::YawCompensation()}}) {
     const RecordedDerivativeError e1 = MeasureRecorded(freed, 0.01);
     const RecordedDerivativeError e2 = MeasureRecorded(freed, 0.005);
-    std::printf("%s: max |fd - nu_c_dot| raw %.3e (dt 0.01) %.3e (dt 0.005), ratio %.2f; "
-                "without the Euler share %.3e, %.3e, ratio %.2f; peak |nu_c_dot| %.3e\n",
-                name, e1.raw, e2.raw, e1.raw / e2.raw, e1.corrected, e2.corrected,
-                e1.corrected / e2.corrected, e1.peak_nu_c_dot);
+    std::printf(
+        "%s: max |fd - nu_c_dot| raw %.3e (dt 0.01) %.3e (dt 0.005), ratio %.2f; "
+        "without the Euler share %.3e, %.3e, ratio %.2f; peak |nu_c_dot| %.3e\n",
+        name, e1.raw, e2.raw, e1.raw / e2.raw, e1.corrected, e2.corrected,
+        e1.corrected / e2.corrected, e1.peak_nu_c_dot);
     // Small against the signal: under 1% of the peak |nu_c_dot| at dt = 0.01 ...
     EXPECT_LT(e1.raw, 0.01 * e1.peak_nu_c_dot) << name;
     // ... and shrinking with dt at first order or better: the Euler integral contributes an

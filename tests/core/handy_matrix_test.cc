@@ -117,8 +117,7 @@ TEST(HandyMatrix, WithoutTheMaskTheKinematicStageIsNotEq19) {
   eta << 0.8, 0.7, 2.1, 0.1, 0.15, 0.2;  // with pitch, so q~ != 0
   const Vector6 nu = Vector6::Constant(0.1), chi = Vector6::Constant(0.05);
   const Vector6 K = Vector6::Constant(8.0), Ki = Vector6::Constant(2.0);
-  for (const auto& [h_E, eq] :
-       {std::pair{HeP(), &Eq19}, std::pair{HeR(), &Eq20}}) {
+  for (const auto& [h_E, eq] : {std::pair{HeP(), &Eq19}, std::pair{HeR(), &Eq20}}) {
     const Matrix6 H = HandyMatrix(RsmActuated(), h_E, E);
     GuidanceOutput masked, unmasked;
     KinematicGuidance(E, H, h_E, K, Ki).Evaluate(ref, eta, nu, chi, &masked);
@@ -182,8 +181,7 @@ TEST(HandyMatrix, ExactHSolvesTheTaskRowsWhereAlgorithm1DoesNot) {
 }
 
 TEST(HandyMatrix, Rule1RejectsETheOrigin) {
-  const std::string msg =
-      RuleMessage([] { HandyMatrix(RsmActuated(), HeP(), Vector3::Zero()); });
+  const std::string msg = RuleMessage([] { HandyMatrix(RsmActuated(), HeP(), Vector3::Zero()); });
   EXPECT_NE(msg.find("rule 1"), std::string::npos) << msg;
   // And through the controller, which names the key.
   auto p = testing::PaperControllerParams(testing::RollCompensation());

@@ -41,10 +41,10 @@ TEST(Kinematics, RotationIsZyxEulerComposition) {
   Rng rng(2);
   for (int n = 0; n < kSamples; ++n) {
     const Vector6 eta = rng.Pose();
-    const Matrix3 expected = (Eigen::AngleAxisd(eta(5), Vector3::UnitZ()) *
-                              Eigen::AngleAxisd(eta(4), Vector3::UnitY()) *
-                              Eigen::AngleAxisd(eta(3), Vector3::UnitX()))
-                                 .toRotationMatrix();
+    const Matrix3 expected =
+        (Eigen::AngleAxisd(eta(5), Vector3::UnitZ()) * Eigen::AngleAxisd(eta(4), Vector3::UnitY()) *
+         Eigen::AngleAxisd(eta(3), Vector3::UnitX()))
+            .toRotationMatrix();
     EXPECT_LT((RotationBodyToNed(EulerTrig(eta.tail<3>())) - expected).norm(), 1e-14);
   }
 }
@@ -55,12 +55,9 @@ TEST(Kinematics, InversesAreInverses) {
     const Vector6 eta = rng.Pose();
     const EulerTrig c(eta.tail<3>());
     // |theta| < 1.2 keeps 1/cos(theta) < 2.8, so products stay within a few eps.
-    EXPECT_LT((KinematicMatrix(c) * KinematicMatrixInverse(c) - Matrix6::Identity()).norm(),
-              1e-13);
-    EXPECT_LT((KinematicMatrixInverse(c) * KinematicMatrix(c) - Matrix6::Identity()).norm(),
-              1e-13);
-    EXPECT_LT((EulerRateMatrix(c) * EulerRateMatrixInverse(c) - Matrix3::Identity()).norm(),
-              1e-13);
+    EXPECT_LT((KinematicMatrix(c) * KinematicMatrixInverse(c) - Matrix6::Identity()).norm(), 1e-13);
+    EXPECT_LT((KinematicMatrixInverse(c) * KinematicMatrix(c) - Matrix6::Identity()).norm(), 1e-13);
+    EXPECT_LT((EulerRateMatrix(c) * EulerRateMatrixInverse(c) - Matrix3::Identity()).norm(), 1e-13);
     const Vector3 E = rng.Vec3(-1.0, 1.0);
     EXPECT_EQ(TrackingTransform(E) * TrackingTransformInverse(E), Matrix6::Identity());
   }
@@ -89,8 +86,8 @@ TEST(Kinematics, KinematicMatrixDotMatchesCentralDifference) {
     const Vector6 nu = rng.Vec6(-1.0, 1.0);
     const EulerTrig c(eta.tail<3>());
     const Vector6 eta_dot = KinematicMatrix(c) * nu;
-    const Matrix6 fd = CentralDifference(
-        [](const Vector6& e) { return KinematicMatrix(e); }, eta, eta_dot);
+    const Matrix6 fd =
+        CentralDifference([](const Vector6& e) { return KinematicMatrix(e); }, eta, eta_dot);
     EXPECT_LT((KinematicMatrixDot(c, nu) - fd).norm(), kFdTol) << "sample " << n;
     const Matrix6 fd_inv = CentralDifference(
         [](const Vector6& e) { return KinematicMatrixInverse(EulerTrig(e.tail<3>())); }, eta,
@@ -133,9 +130,9 @@ TEST(Kinematics, TrackingPointVelocityMatchesCentralDifferenceOfPose) {
         eta_dot);
     EXPECT_LT((TrackingPointVelocity(c, E, nu) - fd).norm(), kFdTol) << "sample " << n;
     // And it is J T nu (eqs. 1 and 3).
-    EXPECT_LT((TrackingPointVelocity(c, E, nu) - KinematicMatrix(c) * TrackingTransform(E) * nu)
-                  .norm(),
-              1e-13);
+    EXPECT_LT(
+        (TrackingPointVelocity(c, E, nu) - KinematicMatrix(c) * TrackingTransform(E) * nu).norm(),
+        1e-13);
   }
 }
 
@@ -197,10 +194,10 @@ TEST(Kinematics, InverseTrackingTransformIsEq16) {
     const Vector6 nt = rng.Vec6(-2.0, 2.0);
     const double u = nt(0), v = nt(1), w = nt(2), p = nt(3), q = nt(4), r = nt(5);
     Vector6 eq16;
-    eq16 << u - ez * q,           // (16a)
-        v + ez * p - ex * r,      // (16b)
-        w + ex * q,               // (16c)
-        p, q, r;                  // (16d-f)
+    eq16 << u - ez * q,       // (16a)
+        v + ez * p - ex * r,  // (16b)
+        w + ex * q,           // (16c)
+        p, q, r;              // (16d-f)
     EXPECT_LT((TrackingTransformInverse(Vector3(ex, 0.0, ez)) * nt - eq16).norm(), 1e-14);
   }
 }

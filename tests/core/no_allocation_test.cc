@@ -206,7 +206,9 @@ void ExpectSimulatorAllocationFree(std::shared_ptr<const VehicleModel> model,
   EXPECT_EQ(counted, 0);
 }
 
-TEST(NoAllocation, SimulatorStepAndRun) { ExpectSimulatorAllocationFree(testing::RsmModel(), false); }
+TEST(NoAllocation, SimulatorStepAndRun) {
+  ExpectSimulatorAllocationFree(testing::RsmModel(), false);
+}
 
 TEST(NoAllocation, SimulatorStepAndRunWithThrusterLimits) {
   VehicleParams p = testing::RsmParams();

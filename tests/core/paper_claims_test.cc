@@ -23,8 +23,8 @@ struct TaskPeaks {
 TaskPeaks RunPaperTask(const DofMask& freed) {
   const auto model = testing::RsmModel();
   const auto scan = testing::PaperScan();
-  const testing::ClosedLoopRun run = testing::RunHandy(
-      model, testing::PaperControllerParams(freed), *scan, testing::PaperStart());
+  const testing::ClosedLoopRun run =
+      testing::RunHandy(model, testing::PaperControllerParams(freed), *scan, testing::PaperStart());
   EXPECT_EQ(run.status, SimulationStatus::kFinished) << run.message;
   EXPECT_EQ(run.log.size(), 15771u);
   TaskPeaks p;
@@ -42,9 +42,10 @@ TEST(PaperClaims, BothSolutionsTrackTheSeabedScan) {
   const TaskPeaks hp = RunPaperTask(testing::RollCompensation());
   const TaskPeaks hr = RunPaperTask(testing::YawCompensation());
   for (const auto& [name, p] : {std::pair{"H_p", hp}, std::pair{"H_r", hr}}) {
-    std::printf("%s: peak |e_x| %.4f m, |e_y| %.4f m, |e_z| %.4f m, |e_psi| %.2f deg, "
-                "|phi| %.2f deg, |theta| %.2f deg, |u| %.2f N\n",
-                name, p.ex, p.ey, p.ez, p.epsi_deg, p.phi_deg, p.theta_deg, p.thrust);
+    std::printf(
+        "%s: peak |e_x| %.4f m, |e_y| %.4f m, |e_z| %.4f m, |e_psi| %.2f deg, "
+        "|phi| %.2f deg, |theta| %.2f deg, |u| %.2f N\n",
+        name, p.ex, p.ey, p.ez, p.epsi_deg, p.phi_deg, p.theta_deg, p.thrust);
     // E stays within 5 cm of the reference in x, y and z (section 5.1).
     EXPECT_LT(p.ex, 0.05) << name;
     EXPECT_LT(p.ey, 0.05) << name;
@@ -81,17 +82,18 @@ TEST(PaperClaims, WithoutHTheLateralErrorIsNeverCorrected) {
 
 TEST(PaperClaims, WithHTheLateralErrorConverges) {
   for (const auto& [name, freed] : {std::pair{"H_p", testing::RollCompensation()},
-                                   std::pair{"H_r", testing::YawCompensation()}}) {
+                                    std::pair{"H_r", testing::YawCompensation()}}) {
     const testing::ClosedLoopRun run = RunParallel(freed, 0.1);
     ASSERT_EQ(run.status, SimulationStatus::kFinished) << name << ": " << run.message;
     double settled = -1.0;  // last time |e_y| >= 1 cm
     for (const Sample& s : run.log)
       if (std::abs(s.error(1)) >= 0.01) settled = s.t;
-    std::printf("%s from 0.1 m: |e_y| < 1 cm from t = %.2f s on; peak |phi| %.1f deg, "
-                "peak |e_psi| %.1f deg, peak |u| %.1f N\n",
-                name, settled, Deg(PeakAbs(run.log, [](const Sample& s) { return s.eta(3); })),
-                Deg(PeakError(run.log, 5)),
-                PeakAbs(run.log, [](const Sample& s) { return s.control.u.cwiseAbs().maxCoeff(); }));
+    std::printf(
+        "%s from 0.1 m: |e_y| < 1 cm from t = %.2f s on; peak |phi| %.1f deg, "
+        "peak |e_psi| %.1f deg, peak |u| %.1f N\n",
+        name, settled, Deg(PeakAbs(run.log, [](const Sample& s) { return s.eta(3); })),
+        Deg(PeakError(run.log, 5)),
+        PeakAbs(run.log, [](const Sample& s) { return s.control.u.cwiseAbs().maxCoeff(); }));
     EXPECT_LT(settled, 30.0) << name;
     EXPECT_LT(PeakError(run.log, 1, 30.0), 0.01) << name;
   }

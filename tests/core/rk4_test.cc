@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <utility>
-#include <algorithm>
 
 #include "handy/model/vehicle_model.h"
 #include "handy/sim/plant_step.h"
@@ -41,8 +41,8 @@ TEST(Rk4, OneStepMatchesTheTaylorSeriesToFourthOrder) {
 /// A smooth time-varying input: surge, heave, roll and yaw forces of a few newtons.
 Vector6 SmoothInput(double t) {
   Vector6 tau;
-  tau << 6.0 + 2.0 * std::sin(0.8 * t), 0.0, 1.5 * std::cos(0.5 * t), 0.3 * std::sin(1.1 * t),
-      0.0, 0.4 * std::cos(0.7 * t);
+  tau << 6.0 + 2.0 * std::sin(0.8 * t), 0.0, 1.5 * std::cos(0.5 * t), 0.3 * std::sin(1.1 * t), 0.0,
+      0.4 * std::cos(0.7 * t);
   return tau;
 }
 
@@ -67,8 +67,10 @@ OrderRatios MeasureOrder(const VehicleModel& model, const char* name) {
   const double e1 = (OpenLoop(model, dt, T) - ref).norm();
   const double e2 = (OpenLoop(model, dt / 2.0, T) - ref).norm();
   const double e4 = (OpenLoop(model, dt / 4.0, T) - ref).norm();
-  std::printf("%s: global error at T = 8 s: %.3e (dt 0.1) %.3e (0.05) %.3e (0.025); "
-              "ratios %.2f %.2f\n", name, e1, e2, e4, e1 / e2, e2 / e4);
+  std::printf(
+      "%s: global error at T = 8 s: %.3e (dt 0.1) %.3e (0.05) %.3e (0.025); "
+      "ratios %.2f %.2f\n",
+      name, e1, e2, e4, e1 / e2, e2 / e4);
   return {e1 / e2, e2 / e4};
 }
 
@@ -125,9 +127,12 @@ TEST(Rk4, ShiftedTrigEqualsTheTrigOfTheShiftedAngles) {
     const Vector3 d = rng.Vec3(-span, span);
     const EulerTrig got = ShiftedEulerTrig(EulerTrig(a), a, d);
     const EulerTrig want(Vector3(a + d));
-    for (const auto& [g, w] : {std::pair{got.cphi, want.cphi}, {got.sphi, want.sphi},
-                               {got.cth, want.cth}, {got.sth, want.sth},
-                               {got.cpsi, want.cpsi}, {got.spsi, want.spsi}}) {
+    for (const auto& [g, w] : {std::pair{got.cphi, want.cphi},
+                               {got.sphi, want.sphi},
+                               {got.cth, want.cth},
+                               {got.sth, want.sth},
+                               {got.cpsi, want.cpsi},
+                               {got.spsi, want.spsi}}) {
       worst = std::max(worst, std::abs(g - w));
     }
   }
@@ -158,7 +163,8 @@ TEST(Rk4, PlantStepEqualsTheGenericRk4OnTheModel) {
     const auto f = [&](double, const Vector12& s) { return model->StateDerivative(s, tau, vc); };
     const Vector12 want = Rk4Step(f, 0.0, x, h);
     const Vector12 got = PlantRk4Step(*model, x, tau, vc, h);
-    worst = std::max(worst, (got - want).cwiseAbs().maxCoeff() / (1.0 + want.cwiseAbs().maxCoeff()));
+    worst =
+        std::max(worst, (got - want).cwiseAbs().maxCoeff() / (1.0 + want.cwiseAbs().maxCoeff()));
   }
   std::printf("plant step against generic RK4: worst relative difference %.2e\n", worst);
   EXPECT_LT(worst, 1e-13);

@@ -96,7 +96,7 @@ TEST(Trajectory, SeabedScanIsContinuousAtJunctions) {
   const double d = 1e-9;
   for (double tj : testing::PaperScanJunctions()) {
     const Reference a = scan->Evaluate(tj - d), b = scan->Evaluate(tj + d);
-    EXPECT_LT((b.eta - a.eta).norm(), 1e-8) << "t = " << tj;           // position and yaw
+    EXPECT_LT((b.eta - a.eta).norm(), 1e-8) << "t = " << tj;              // position and yaw
     EXPECT_LT((b.eta_dot.head<3>() - a.eta_dot.head<3>()).norm(), 1e-8);  // velocity
     // The yaw rate jumps by U/R (plain semicircles; implementation-notes section 4).
     EXPECT_NEAR(std::abs(b.eta_dot(5) - a.eta_dot(5)), 0.25 / 1.5, 1e-9) << "t = " << tj;

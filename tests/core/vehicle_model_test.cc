@@ -26,9 +26,9 @@ Matrix6 FossenRigidBodyMass(double m, const Vector3& rg, const Matrix3& I_G) {
   const double xg = rg.x(), yg = rg.y(), zg = rg.z();
   const Matrix3 I_O = I_G + m * (rg.squaredNorm() * Matrix3::Identity() - rg * rg.transpose());
   Matrix6 M;
-  M << m, 0, 0, 0, m * zg, -m * yg,  //
-      0, m, 0, -m * zg, 0, m * xg,    //
-      0, 0, m, m * yg, -m * xg, 0,    //
+  M << m, 0, 0, 0, m * zg, -m * yg,                         //
+      0, m, 0, -m * zg, 0, m * xg,                          //
+      0, 0, m, m * yg, -m * xg, 0,                          //
       0, -m * zg, m * yg, I_O(0, 0), I_O(0, 1), I_O(0, 2),  //
       m * zg, 0, -m * xg, I_O(1, 0), I_O(1, 1), I_O(1, 2),  //
       -m * yg, m * xg, 0, I_O(2, 0), I_O(2, 1), I_O(2, 2);
@@ -92,9 +92,9 @@ TEST(VehicleModel, CoriolisIsSkewSymmetricAndDoesNoWork) {
       EXPECT_EQ(C, Matrix6(-C.transpose()));
       EXPECT_LT((C * nu - CoriolisForce(*M, nu)).norm(), 1e-12 * (1.0 + scale));
     }
-    EXPECT_LT((model->Coriolis(nu) - model->CoriolisRigidBody(nu) - model->CoriolisAddedMass(nu))
-                  .norm(),
-              1e-12 * (1.0 + scale));
+    EXPECT_LT(
+        (model->Coriolis(nu) - model->CoriolisRigidBody(nu) - model->CoriolisAddedMass(nu)).norm(),
+        1e-12 * (1.0 + scale));
   }
 }
 

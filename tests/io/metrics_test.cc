@@ -10,7 +10,8 @@
 namespace handy {
 namespace {
 
-Sample MakeSample(double t, double ex, double ey, double ez, double epsi, double phi, double u0, double u1) {
+Sample MakeSample(double t, double ex, double ey, double ez, double epsi, double phi, double u0,
+                  double u1) {
   Sample s;
   s.t = t;
   s.eta.setZero();

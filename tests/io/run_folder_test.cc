@@ -57,12 +57,32 @@ TEST(RunFolder, CsvHeaderAndRows) {
   EXPECT_NEAR(v[27], 2.0, 1e-15);
 
   const nlohmann::json m = nlohmann::json::parse(ReadFile(dir.path() / "run" / "metrics.json"));
-  const std::vector<std::string> keys = {
-      "scenario", "controller", "solution", "solution_choice", "status", "message", "steps", "sim_time_s",
-      "wall_time_s", "metrics_from_s", "steps_per_second", "max_abs_e_x_m", "max_abs_e_y_m", "max_abs_e_z_m",
-      "rms_e_x_m", "rms_e_y_m", "rms_e_z_m", "max_abs_e_psi_deg", "max_abs_phi_deg",
-      "max_abs_theta_deg", "max_thruster_force_N", "thrust_effort_N2s", "final_e_x_m",
-      "final_e_y_m", "final_e_z_m", "final_e_psi_deg"};
+  const std::vector<std::string> keys = {"scenario",
+                                         "controller",
+                                         "solution",
+                                         "solution_choice",
+                                         "status",
+                                         "message",
+                                         "steps",
+                                         "sim_time_s",
+                                         "wall_time_s",
+                                         "metrics_from_s",
+                                         "steps_per_second",
+                                         "max_abs_e_x_m",
+                                         "max_abs_e_y_m",
+                                         "max_abs_e_z_m",
+                                         "rms_e_x_m",
+                                         "rms_e_y_m",
+                                         "rms_e_z_m",
+                                         "max_abs_e_psi_deg",
+                                         "max_abs_phi_deg",
+                                         "max_abs_theta_deg",
+                                         "max_thruster_force_N",
+                                         "thrust_effort_N2s",
+                                         "final_e_x_m",
+                                         "final_e_y_m",
+                                         "final_e_z_m",
+                                         "final_e_psi_deg"};
   EXPECT_EQ(m.size(), keys.size());
   for (const auto& k : keys) EXPECT_TRUE(m.contains(k)) << k;
   EXPECT_EQ(m["status"], "finished");

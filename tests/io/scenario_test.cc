@@ -43,17 +43,18 @@ TEST(Scenario, PaperHpHasThePaperTask) {
 
   const BuiltScenario b = BuildScenario(s);
   // Notes section 4: E on the first point, level, nu = [U, 0, ...]; 157.70 s.
-  EXPECT_EQ(b.sim.eta0, BodyPoseFromTrackingPoint(Vector3(0, 0, 2), Vector3::Zero(), Vector3(0.2, 0, 0.2)));
+  EXPECT_EQ(b.sim.eta0,
+            BodyPoseFromTrackingPoint(Vector3(0, 0, 2), Vector3::Zero(), Vector3(0.2, 0, 0.2)));
   EXPECT_EQ(b.sim.nu0, (Vector6() << 0.25, 0, 0, 0, 0, 0).finished());
   EXPECT_NEAR(b.sim.duration, 157.70, 0.005);
   EXPECT_EQ(b.controller->name(), "handy");
 }
 
 TEST(Scenario, OverridesChangeValuesAndFillAbsentKeys) {
-  const Scenario s = LoadScenario(
-      kDir + "parallel-convergence.yaml",
-      {"trajectory.speed=0.3", "controller.tracking_point=[0.2,0,0.1]", "simulation.duration=30",
-       "environment.current.speed=0.1", "controller.exact_H=true", "initial.attitude_deg=[0,0,10]"});
+  const Scenario s = LoadScenario(kDir + "parallel-convergence.yaml",
+                                  {"trajectory.speed=0.3", "controller.tracking_point=[0.2,0,0.1]",
+                                   "simulation.duration=30", "environment.current.speed=0.1",
+                                   "controller.exact_H=true", "initial.attitude_deg=[0,0,10]"});
   EXPECT_EQ(s.trajectory.speed, 0.3);
   EXPECT_EQ(s.controller.handy.tracking_point, Vector3(0.2, 0, 0.1));
   EXPECT_EQ(*s.simulation.duration, 30.0);
@@ -64,12 +65,14 @@ TEST(Scenario, OverridesChangeValuesAndFillAbsentKeys) {
   EXPECT_EQ(b.sim.current_ned, Vector3(0.1, 0, 0));
   EXPECT_NEAR(b.sim.eta0(5), Rad(10.0), 1e-15);
   // E is 0.5 m to starboard of the line's start, whatever the attitude.
-  const Vector6 eta_E = TrackingPointPose(b.sim.eta0, EulerTrig(b.sim.eta0.tail<3>()), Vector3(0.2, 0, 0.1));
+  const Vector6 eta_E =
+      TrackingPointPose(b.sim.eta0, EulerTrig(b.sim.eta0.tail<3>()), Vector3(0.2, 0, 0.1));
   EXPECT_NEAR((eta_E.head<3>() - Vector3(0, 0.5, 2)).norm(), 0.0, 1e-15);
 }
 
 TEST(Scenario, VehicleOverrideInlinesTheVehicleFile) {
-  const Scenario s = LoadScenario(kDir + "paper-hp.yaml", {"vehicle.mass=19", "vehicle.thrusters[0].max=5"});
+  const Scenario s =
+      LoadScenario(kDir + "paper-hp.yaml", {"vehicle.mass=19", "vehicle.thrusters[0].max=5"});
   EXPECT_EQ(s.vehicle.params.mass, 19.0);
   EXPECT_EQ(s.vehicle.params.thrusters[0].max_force, 5.0);
   EXPECT_EQ(s.vehicle.params.added_mass, handy::testing::RsmParams().added_mass);
@@ -81,19 +84,22 @@ TEST(Scenario, ErrorsNameTheFileOrTheOverride) {
   EXPECT_EQ(ErrorOf(hp, {"controller.foo=1"}),
             "--set controller.foo: unknown key (valid keys under controller: kind, solution, "
             "task, tracking_point, K, Kp, Ki, exact_H)");
-  EXPECT_EQ(ErrorOf(hp, {"simulation.dt=-1"}), "--set simulation.dt: expected a number > 0 [s], got -1");
-  EXPECT_EQ(ErrorOf(hp, {"vehicle.mass=-1"}), "--set vehicle.mass: expected a number > 0 [kg], got -1");
+  EXPECT_EQ(ErrorOf(hp, {"simulation.dt=-1"}),
+            "--set simulation.dt: expected a number > 0 [s], got -1");
+  EXPECT_EQ(ErrorOf(hp, {"vehicle.mass=-1"}),
+            "--set vehicle.mass: expected a number > 0 [kg], got -1");
   EXPECT_EQ(ErrorOf(hp, {"simulation.metrics_from=-1"}),
             "--set simulation.metrics_from: expected a number >= 0 [s], got -1");
   EXPECT_EQ(ErrorOf(hp, {"simulation.duration=10", "simulation.metrics_from=10"}),
             "--set simulation.metrics_from: expected a time before the end of the run (10 s), "
             "got 10 s");
   EXPECT_EQ(ErrorOf(hp, {"simulation.duration=10", "simulation.metrics_from=5"}), "no error");
-  EXPECT_EQ(ErrorOf(hp, {"nonsense"}), "--set nonsense: expected KEY=VALUE (e.g. --set trajectory.speed=0.3)");
+  EXPECT_EQ(ErrorOf(hp, {"nonsense"}),
+            "--set nonsense: expected KEY=VALUE (e.g. --set trajectory.speed=0.3)");
   EXPECT_EQ(ErrorOf(hp, {"trajectory.kind=spiral"}),
             "--set trajectory.kind: expected one of seabed_scan | straight_line, got spiral");
-  EXPECT_EQ(ErrorOf(hp, {"controller.tracking_point=[0.2,0,0]"}).rfind(
-                "--set controller.tracking_point: rule 1", 0),
+  EXPECT_EQ(ErrorOf(hp, {"controller.tracking_point=[0.2,0,0]"})
+                .rfind("--set controller.tracking_point: rule 1", 0),
             0u);
   EXPECT_EQ(ErrorOf(hp, {"controller.solution=pitch"}).rfind("--set controller.solution: ", 0), 0u);
 
@@ -111,16 +117,22 @@ TEST(Scenario, ErrorsNameTheFileOrTheOverride) {
                 "name: x\ncontroller: {solution: roll}\nvehicle:\n  name: v\n  mass: 1\n"
                 "  inertia: {diagonal: [1, 1, 1]}\n  added_mass: [0, 0, 0, 0, 0, 0]\n"
                 "  buoyancy: 1\n  thrusters: [{name: a, position: [0, 0, 0], direction: .nan}]\n");
-  EXPECT_EQ(ErrorOf(inline_bad, {}),
-            inline_bad + ": vehicle.thrusters[0].direction: expected a list of 3 numbers, got .nan");
+  EXPECT_EQ(
+      ErrorOf(inline_bad, {}),
+      inline_bad + ": vehicle.thrusters[0].direction: expected a list of 3 numbers, got .nan");
   // A vehicle file's error names the vehicle file and its key, and the scenario.
-  const std::string bad_vehicle = WriteFile(
-      dir.path() / "v.yaml",
-      "name: v\nmass: -2\ninertia: {diagonal: [1, 1, 1]}\nadded_mass: [0, 0, 0, 0, 0, 0]\nbuoyancy: 1\n"
-      "thrusters: [{name: a, position: [0, 0, 0], direction: [1, 0, 0]}]\n");
-  const std::string uses = WriteFile(dir.path() / "s.yaml", "name: s\nvehicle: v.yaml\ncontroller: {solution: none}\n");
-  EXPECT_EQ(ErrorOf(uses, {}), bad_vehicle + ": mass: expected a number > 0 [kg], got -2 (the vehicle of " + uses + ")");
-  const std::string missing = WriteFile(dir.path() / "m.yaml", "name: s\nvehicle: nowhere.yaml\ncontroller: {solution: none}\n");
+  const std::string bad_vehicle =
+      WriteFile(dir.path() / "v.yaml",
+                "name: v\nmass: -2\ninertia: {diagonal: [1, 1, 1]}\nadded_mass: [0, 0, 0, 0, 0, "
+                "0]\nbuoyancy: 1\n"
+                "thrusters: [{name: a, position: [0, 0, 0], direction: [1, 0, 0]}]\n");
+  const std::string uses =
+      WriteFile(dir.path() / "s.yaml", "name: s\nvehicle: v.yaml\ncontroller: {solution: none}\n");
+  EXPECT_EQ(
+      ErrorOf(uses, {}),
+      bad_vehicle + ": mass: expected a number > 0 [kg], got -2 (the vehicle of " + uses + ")");
+  const std::string missing = WriteFile(
+      dir.path() / "m.yaml", "name: s\nvehicle: nowhere.yaml\ncontroller: {solution: none}\n");
   EXPECT_EQ(ErrorOf(missing, {}).rfind(missing + ": vehicle: expected a vehicle file", 0), 0u);
 }
 

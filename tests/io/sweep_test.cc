@@ -23,19 +23,19 @@ namespace handy::io {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::Not;
 using handy::testing::ReadFile;
 using handy::testing::RunCli;
 using handy::testing::TempDir;
 using handy::testing::WriteFile;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kBase = std::string(HANDY_SOURCE_DIR) + "/scenarios/paper-hr.yaml";
 
 /// A sweep of the paper task with H_r, cut to `duration` seconds so that the tests stay short.
 std::string ShortSweep(const std::string& body, double duration = 2.0) {
-  return fmt::format("name: short\nbase: {}\nset: {{simulation.duration: {}}}\n{}", kBase,
-                     duration, body);
+  return fmt::format("name: short\nbase: {}\nset: {{simulation.duration: {}}}\n{}", kBase, duration,
+                     body);
 }
 
 const std::string kMonteCarlo =
@@ -94,8 +94,12 @@ struct Table {
     if (it == header.end()) throw std::runtime_error("no column " + name);
     return static_cast<size_t>(it - header.begin());
   }
-  const std::string& At(size_t row, const std::string& name) const { return rows.at(row).at(Col(name)); }
-  double Num(size_t row, const std::string& name) const { return std::strtod(At(row, name).c_str(), nullptr); }
+  const std::string& At(size_t row, const std::string& name) const {
+    return rows.at(row).at(Col(name));
+  }
+  double Num(size_t row, const std::string& name) const {
+    return std::strtod(At(row, name).c_str(), nullptr);
+  }
 };
 
 std::vector<std::string> Split(const std::string& s, char sep) {
@@ -114,7 +118,8 @@ TEST(SweepFile, GridIsTheCartesianProductWithTheLastKeyFastest) {
   TempDir dir;
   const std::string file = WriteFile(
       dir.path() / "s.yaml",
-      ShortSweep("grid:\n  trajectory.speed: [0.15, 0.25, 0.35]\n  controller.solution: [roll, yaw]\n"));
+      ShortSweep(
+          "grid:\n  trajectory.speed: [0.15, 0.25, 0.35]\n  controller.solution: [roll, yaw]\n"));
   const Sweep sweep = LoadSweep(file, {"simulation.dt=0.02"});
   EXPECT_EQ(sweep.GridPoints(), 6u);
   EXPECT_EQ(sweep.SamplesPerPoint(), 1u);
@@ -184,7 +189,7 @@ TEST(SweepDraws, SameSeedSameDrawsOtherSeedOtherDraws) {
   size_t differing = 0;
   for (size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a[i].draws.size(), 5u);
-    EXPECT_EQ(a[i].draws, b[i].draws) << i;       // bit for bit
+    EXPECT_EQ(a[i].draws, b[i].draws) << i;  // bit for bit
     EXPECT_EQ(a[i].overrides, b[i].overrides) << i;
     EXPECT_EQ(a[i].draws, longer[i].draws) << i;  // a run's draw depends on its index only
     for (size_t k = 0; k < 5; ++k) {
@@ -212,10 +217,11 @@ TEST(SweepDraws, SameSeedSameDrawsOtherSeedOtherDraws) {
 
 TEST(SweepFile, ResolvedSweepYamlGivesTheSameRuns) {
   TempDir dir;
-  const std::string file = WriteFile(
-      dir.path() / "s.yaml",
-      ShortSweep("description: d\ngrid:\n  trajectory.speed: [0.2, 0.3]\n  "
-                 "controller.tracking_point: [[0.2, 0, 0.2], [0.25, 0, 0.2]]\n" + kMonteCarlo));
+  const std::string file =
+      WriteFile(dir.path() / "s.yaml",
+                ShortSweep("description: d\ngrid:\n  trajectory.speed: [0.2, 0.3]\n  "
+                           "controller.tracking_point: [[0.2, 0, 0.2], [0.25, 0, 0.2]]\n" +
+                           kMonteCarlo));
   const Sweep sweep = LoadSweep(file);
   const std::string resolved = WriteFile(dir.path() / "r" / "sweep.yaml", ResolvedSweepYaml(sweep));
   const Sweep again = LoadSweep(resolved);
@@ -225,9 +231,9 @@ TEST(SweepFile, ResolvedSweepYamlGivesTheSameRuns) {
   ASSERT_EQ(r1.size(), r2.size());
   for (size_t i = 0; i < r1.size(); ++i) EXPECT_EQ(r1[i].overrides, r2[i].overrides) << i;
   // A grid of numeric lists has one column per component.
-  EXPECT_EQ(sweep.grid[1].columns,
-            (std::vector<std::string>{"controller.tracking_point[0]", "controller.tracking_point[1]",
-                                      "controller.tracking_point[2]"}));
+  EXPECT_EQ(sweep.grid[1].columns, (std::vector<std::string>{"controller.tracking_point[0]",
+                                                             "controller.tracking_point[1]",
+                                                             "controller.tracking_point[2]"}));
 }
 
 // ---- bad sweep files: refused before anything runs ------------------------------------------
@@ -244,7 +250,8 @@ TEST_P(BadSweepFile, ExitTwoNamingTheFileAndTheKeyAndNoOutput) {
   TempDir dir;
   const std::string file = WriteFile(dir.path() / "sweep.yaml", GetParam().text);
   std::string expected = GetParam().expected;
-  if (const size_t at = expected.find("SWEEP"); at != std::string::npos) expected.replace(at, 5, file);
+  if (const size_t at = expected.find("SWEEP"); at != std::string::npos)
+    expected.replace(at, 5, file);
   // The library's error...
   std::string message = "(no error)";
   try {
@@ -269,68 +276,96 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadSweep{"unknown key", ShortSweep("grid: {trajectory.speed: [0.2]}\ncolour: red\n"),
                  "SWEEP: colour: unknown key"},
-        BadSweep{"unknown key in monte_carlo",
-                 ShortSweep("monte_carlo: {samples: 2, seeds: 3, uniform: {trajectory.speed: [0.2, 0.3]}}\n"),
-                 "SWEEP: monte_carlo.seeds: unknown key"},
+        BadSweep{
+            "unknown key in monte_carlo",
+            ShortSweep(
+                "monte_carlo: {samples: 2, seeds: 3, uniform: {trajectory.speed: [0.2, 0.3]}}\n"),
+            "SWEEP: monte_carlo.seeds: unknown key"},
         BadSweep{"empty grid value list", ShortSweep("grid:\n  trajectory.speed: []\n"),
-                 "SWEEP: grid.trajectory.speed: expected a non-empty list of values, got a list of 0 items"},
+                 "SWEEP: grid.trajectory.speed: expected a non-empty list of values, got a list of "
+                 "0 items"},
         BadSweep{"grid values not a list", ShortSweep("grid:\n  trajectory.speed: 0.2\n"),
                  "SWEEP: grid.trajectory.speed: expected a non-empty list of values, got 0.2"},
         BadSweep{"duplicate grid value", ShortSweep("grid:\n  trajectory.speed: [0.2, 0.2]\n"),
                  "SWEEP: grid.trajectory.speed[1]: duplicate value 0.2"},
-        BadSweep{"low > high",
-                 ShortSweep("monte_carlo: {samples: 2, uniform: {environment.current.speed: [0.1, 0.05]}}\n"),
-                 "SWEEP: monte_carlo.uniform.environment.current.speed: expected low <= high, got low 0.1 > high 0.05"},
+        BadSweep{
+            "low > high",
+            ShortSweep(
+                "monte_carlo: {samples: 2, uniform: {environment.current.speed: [0.1, 0.05]}}\n"),
+            "SWEEP: monte_carlo.uniform.environment.current.speed: expected low <= high, got low "
+            "0.1 > high 0.05"},
         BadSweep{"low > high in a component",
-                 ShortSweep("monte_carlo: {samples: 2, uniform: {initial.E_offset: [[0, 0.1, 0], [0, 0, 0]]}}\n"),
+                 ShortSweep("monte_carlo: {samples: 2, uniform: {initial.E_offset: [[0, 0.1, 0], "
+                            "[0, 0, 0]]}}\n"),
                  "SWEEP: monte_carlo.uniform.initial.E_offset: expected low <= high (component 1)"},
         BadSweep{"vector bounds of different lengths",
-                 ShortSweep("monte_carlo: {samples: 2, uniform: {initial.E_offset: [[0, 0, 0], [0.1, 0.1]]}}\n"),
-                 "SWEEP: monte_carlo.uniform.initial.E_offset: expected low and high bounds of the same length"},
-        BadSweep{"vector bounds of the wrong length for the key",
-                 ShortSweep("monte_carlo: {samples: 2, uniform: {initial.E_offset: [[0, 0], [0.1, 0.1]]}}\n"),
-                 "SWEEP: monte_carlo.uniform.initial.E_offset: expected a list of 3 numbers [m], got a list of 2 items"},
-        BadSweep{"a number and a list",
-                 ShortSweep("monte_carlo: {samples: 2, uniform: {initial.E_offset: [0, [0.1, 0.1, 0.1]]}}\n"),
-                 "SWEEP: monte_carlo.uniform.initial.E_offset: expected [low, high]"},
+                 ShortSweep("monte_carlo: {samples: 2, uniform: {initial.E_offset: [[0, 0, 0], "
+                            "[0.1, 0.1]]}}\n"),
+                 "SWEEP: monte_carlo.uniform.initial.E_offset: expected low and high bounds of the "
+                 "same length"},
+        BadSweep{
+            "vector bounds of the wrong length for the key",
+            ShortSweep(
+                "monte_carlo: {samples: 2, uniform: {initial.E_offset: [[0, 0], [0.1, 0.1]]}}\n"),
+            "SWEEP: monte_carlo.uniform.initial.E_offset: expected a list of 3 numbers [m], got a "
+            "list of 2 items"},
+        BadSweep{
+            "a number and a list",
+            ShortSweep(
+                "monte_carlo: {samples: 2, uniform: {initial.E_offset: [0, [0.1, 0.1, 0.1]]}}\n"),
+            "SWEEP: monte_carlo.uniform.initial.E_offset: expected [low, high]"},
         BadSweep{"no grid and no monte_carlo", ShortSweep(""),
                  "SWEEP: grid: expected a grid of values or a monte_carlo section (or both)"},
-        BadSweep{"no samples", ShortSweep("monte_carlo: {uniform: {trajectory.speed: [0.2, 0.3]}}\n"),
+        BadSweep{"no samples",
+                 ShortSweep("monte_carlo: {uniform: {trajectory.speed: [0.2, 0.3]}}\n"),
                  "SWEEP: monte_carlo.samples: missing required key"},
         BadSweep{"zero samples",
                  ShortSweep("monte_carlo: {samples: 0, uniform: {trajectory.speed: [0.2, 0.3]}}\n"),
                  "SWEEP: monte_carlo.samples: expected an integer >= 1, got 0"},
-        BadSweep{"negative seed",
-                 ShortSweep("monte_carlo: {samples: 2, seed: -1, uniform: {trajectory.speed: [0.2, 0.3]}}\n"),
-                 "SWEEP: monte_carlo.seed: expected an integer >= 0"},
-        BadSweep{"a key on the grid and drawn",
-                 ShortSweep("grid: {trajectory.speed: [0.2]}\n"
-                            "monte_carlo: {samples: 2, uniform: {trajectory.speed: [0.2, 0.3]}}\n"),
-                 "SWEEP: monte_carlo.uniform.trajectory.speed: also swept by grid.trajectory.speed"},
-        BadSweep{"too many runs",
-                 ShortSweep("grid: {trajectory.speed: [0.1, 0.2, 0.3, 0.4]}\n"
-                            "monte_carlo: {samples: 30000, uniform: {environment.current.speed: [0, 0.1]}}\n"),
-                 "SWEEP: monte_carlo.samples: the sweep expands to more than 100000 runs"},
+        BadSweep{
+            "negative seed",
+            ShortSweep(
+                "monte_carlo: {samples: 2, seed: -1, uniform: {trajectory.speed: [0.2, 0.3]}}\n"),
+            "SWEEP: monte_carlo.seed: expected an integer >= 0"},
+        BadSweep{
+            "a key on the grid and drawn",
+            ShortSweep("grid: {trajectory.speed: [0.2]}\n"
+                       "monte_carlo: {samples: 2, uniform: {trajectory.speed: [0.2, 0.3]}}\n"),
+            "SWEEP: monte_carlo.uniform.trajectory.speed: also swept by grid.trajectory.speed"},
+        BadSweep{
+            "too many runs",
+            ShortSweep(
+                "grid: {trajectory.speed: [0.1, 0.2, 0.3, 0.4]}\n"
+                "monte_carlo: {samples: 30000, uniform: {environment.current.speed: [0, 0.1]}}\n"),
+            "SWEEP: monte_carlo.samples: the sweep expands to more than 100000 runs"},
         BadSweep{"missing base", "name: x\nbase: nope.yaml\ngrid: {trajectory.speed: [0.2]}\n",
                  "SWEEP: base: no such scenario file: "},
-        BadSweep{"name not a folder name", "name: ../x\nbase: " + kBase + "\ngrid: {trajectory.speed: [0.2]}\n",
+        BadSweep{"name not a folder name",
+                 "name: ../x\nbase: " + kBase + "\ngrid: {trajectory.speed: [0.2]}\n",
                  "SWEEP: name: expected a name usable as a folder name"},
         // Found by loading the scenarios: the grid or Monte Carlo key is named.
-        BadSweep{"unknown scenario key on the grid", ShortSweep("grid:\n  controller.foo: [1, 2]\n"),
+        BadSweep{"unknown scenario key on the grid",
+                 ShortSweep("grid:\n  controller.foo: [1, 2]\n"),
                  "SWEEP: grid.controller.foo: unknown key (valid keys under controller: "},
-        BadSweep{"a grid value out of range", ShortSweep("grid:\n  trajectory.speed: [0.2, -0.1]\n"),
-                 "SWEEP: grid.trajectory.speed: expected a number > 0 [m/s], got -0.1 (grid point 2 of 2"},
+        BadSweep{"a grid value out of range",
+                 ShortSweep("grid:\n  trajectory.speed: [0.2, -0.1]\n"),
+                 "SWEEP: grid.trajectory.speed: expected a number > 0 [m/s], got -0.1 (grid point "
+                 "2 of 2"},
         BadSweep{"a design rule broken at a grid point",
                  ShortSweep("grid:\n  controller.tracking_point: [[0.2, 0, 0.2], [0, 0, 0.2]]\n"),
                  "SWEEP: grid.controller.tracking_point: rule 1"},
         BadSweep{"an unknown Monte Carlo key",
                  ShortSweep("monte_carlo: {samples: 2, uniform: {initial.offset: [0, 1]}}\n"),
                  "SWEEP: monte_carlo.uniform.initial.offset: unknown key"},
-        BadSweep{"a Monte Carlo bound out of range",
-                 ShortSweep("monte_carlo: {samples: 2, uniform: {environment.current.speed: [-0.1, 0.1]}}\n"),
-                 "SWEEP: monte_carlo.uniform.environment.current.speed: expected a number >= 0 [m/s], got -0.1 (every Monte Carlo key at its low bound"},
+        BadSweep{
+            "a Monte Carlo bound out of range",
+            ShortSweep(
+                "monte_carlo: {samples: 2, uniform: {environment.current.speed: [-0.1, 0.1]}}\n"),
+            "SWEEP: monte_carlo.uniform.environment.current.speed: expected a number >= 0 [m/s], "
+            "got -0.1 (every Monte Carlo key at its low bound"},
         BadSweep{"a bad value in set",
-                 "name: x\nbase: " + kBase + "\nset: {controller.Kp: -8}\ngrid: {trajectory.speed: [0.2]}\n",
+                 "name: x\nbase: " + kBase +
+                     "\nset: {controller.Kp: -8}\ngrid: {trajectory.speed: [0.2]}\n",
                  "SWEEP: set.controller.Kp: expected a number > 0"}));
 
 TEST(SweepCommand, CommandLineOverrideErrorsNameTheOverride) {
@@ -345,7 +380,8 @@ TEST(SweepCommand, CommandLineOverrideErrorsNameTheOverride) {
 
 TEST(SweepCommand, JobsMustBePositive) {
   TempDir dir;
-  const std::string file = WriteFile(dir.path() / "s.yaml", ShortSweep("grid: {trajectory.speed: [0.2]}\n"));
+  const std::string file =
+      WriteFile(dir.path() / "s.yaml", ShortSweep("grid: {trajectory.speed: [0.2]}\n"));
   const auto r = RunCli({"sweep", file, "--out", dir / "out", "--jobs", "0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--jobs: expected an integer >= 1, got 0"));
@@ -365,7 +401,8 @@ TEST(SweepCommand, ANonEmptyOutputFolderIsRefusedWithoutForce) {
   EXPECT_EQ(ReadFile(out / "keep.txt"), "mine");
   EXPECT_FALSE(fs::exists(out / "runs.csv"));
   // With --force the folder is replaced, and nothing temporary is left beside it.
-  const auto forced = RunCli({"sweep", file, "--out", out.string(), "--no-plots", "--force", "--quiet"});
+  const auto forced =
+      RunCli({"sweep", file, "--out", out.string(), "--no-plots", "--force", "--quiet"});
   EXPECT_EQ(forced.exit_code, 0) << forced.err;
   EXPECT_FALSE(fs::exists(out / "keep.txt"));
   EXPECT_TRUE(fs::exists(out / "runs.csv"));
@@ -418,9 +455,10 @@ TEST(RunSweep, ANumericallyFailingVariantIsAFailedRowAndTheOthersFinish) {
   EXPECT_EQ(j["groups"][3]["finished"], 0);
   EXPECT_TRUE(j["groups"][3]["stats"]["max_abs_e_x_mm"]["mean"].is_null());
   EXPECT_TRUE(j["groups"][3]["worst"].is_null());
-  EXPECT_THAT(ReadFile(dir.path() / "out" / "summary.md"),
-              HasSubstr("- run 3 (initial.attitude_deg=[0, 85, 0], initial.nu=[0, 0, 0, 0, 1, 0]): " +
-                        r.runs[3].message));
+  EXPECT_THAT(
+      ReadFile(dir.path() / "out" / "summary.md"),
+      HasSubstr("- run 3 (initial.attitude_deg=[0, 85, 0], initial.nu=[0, 0, 0, 0, 1, 0]): " +
+                r.runs[3].message));
 }
 
 /// Every column but the wall-clock ones.
@@ -436,8 +474,9 @@ std::vector<std::vector<std::string>> WithoutWallTime(const Table& t) {
 
 TEST(RunSweep, JobsDoNotChangeTheTableAndEachRowReproducesItsRun) {
   TempDir dir;
-  const std::string file = WriteFile(
-      dir.path() / "s.yaml", ShortSweep("grid:\n  trajectory.speed: [0.2, 0.3]\n" + kMonteCarlo, 3.0));
+  const std::string file =
+      WriteFile(dir.path() / "s.yaml",
+                ShortSweep("grid:\n  trajectory.speed: [0.2, 0.3]\n" + kMonteCarlo, 3.0));
   const Sweep sweep = LoadSweep(file);
   const std::vector<SweepRun> runs = ExpandSweep(sweep);
   ValidateSweep(sweep, runs);
@@ -453,15 +492,34 @@ TEST(RunSweep, JobsDoNotChangeTheTableAndEachRowReproducesItsRun) {
   ASSERT_EQ(t1.rows.size(), 6u);
   EXPECT_EQ(t1.header, t2.header);
   EXPECT_EQ(WithoutWallTime(t1), WithoutWallTime(t2));
-  EXPECT_EQ(t1.header,
-            (std::vector<std::string>{
-                "index", "trajectory.speed", "initial.E_offset[0]", "initial.E_offset[1]",
-                "initial.E_offset[2]", "environment.current.speed", "status", "message", "steps",
-                "sim_time_s", "wall_time_s", "steps_per_second", "max_abs_e_x_m", "max_abs_e_y_m",
-                "max_abs_e_z_m", "rms_e_x_m", "rms_e_y_m", "rms_e_z_m", "max_abs_e_psi_deg",
-                "max_abs_phi_deg", "max_abs_theta_deg", "max_thruster_force_N",
-                "thrust_effort_N2s", "final_e_x_m", "final_e_y_m", "final_e_z_m",
-                "final_e_psi_deg", "overrides"}));
+  EXPECT_EQ(t1.header, (std::vector<std::string>{"index",
+                                                 "trajectory.speed",
+                                                 "initial.E_offset[0]",
+                                                 "initial.E_offset[1]",
+                                                 "initial.E_offset[2]",
+                                                 "environment.current.speed",
+                                                 "status",
+                                                 "message",
+                                                 "steps",
+                                                 "sim_time_s",
+                                                 "wall_time_s",
+                                                 "steps_per_second",
+                                                 "max_abs_e_x_m",
+                                                 "max_abs_e_y_m",
+                                                 "max_abs_e_z_m",
+                                                 "rms_e_x_m",
+                                                 "rms_e_y_m",
+                                                 "rms_e_z_m",
+                                                 "max_abs_e_psi_deg",
+                                                 "max_abs_phi_deg",
+                                                 "max_abs_theta_deg",
+                                                 "max_thruster_force_N",
+                                                 "thrust_effort_N2s",
+                                                 "final_e_x_m",
+                                                 "final_e_y_m",
+                                                 "final_e_z_m",
+                                                 "final_e_psi_deg",
+                                                 "overrides"}));
 
   // Every row: its draw columns are the run's draws; its overrides, after the base, give
   // the same metrics bit for bit (the columns are the shortest round-trip texts).
@@ -493,11 +551,11 @@ TEST(RunSweep, JobsDoNotChangeTheTableAndEachRowReproducesItsRun) {
 
 TEST(RunSweep, SummaryStatisticsAreThoseOfRunsCsv) {
   TempDir dir;
-  const std::string file = WriteFile(
-      dir.path() / "s.yaml",
-      ShortSweep("grid:\n  controller.solution: [roll, yaw]\n"
-                 "monte_carlo:\n  samples: 4\n  uniform:\n"
-                 "    initial.E_offset: [[-0.05, -0.05, -0.05], [0.05, 0.05, 0.05]]\n"));
+  const std::string file =
+      WriteFile(dir.path() / "s.yaml",
+                ShortSweep("grid:\n  controller.solution: [roll, yaw]\n"
+                           "monte_carlo:\n  samples: 4\n  uniform:\n"
+                           "    initial.E_offset: [[-0.05, -0.05, -0.05], [0.05, 0.05, 0.05]]\n"));
   const Sweep sweep = LoadSweep(file);
   const std::vector<SweepRun> runs = ExpandSweep(sweep);
   RunSweep(sweep, runs, dir.path() / "out", {});
@@ -546,16 +604,17 @@ TEST(RunSweep, SummaryStatisticsAreThoseOfRunsCsv) {
       if (quantity.at("max_abs_e_xyz_mm")(i) > quantity.at("max_abs_e_xyz_mm")(worst)) worst = i;
     EXPECT_EQ(group["worst"]["index"], worst);
     EXPECT_THAT(group["worst"]["command"].get<std::string>(),
-                HasSubstr("handy run " + kBase + " --set simulation.duration=2 --set "
-                          "controller.solution=" + std::string(g == 0 ? "roll" : "yaw") +
-                          " --set 'initial.E_offset=["));
+                HasSubstr("handy run " + kBase +
+                          " --set simulation.duration=2 --set "
+                          "controller.solution=" +
+                          std::string(g == 0 ? "roll" : "yaw") + " --set 'initial.E_offset=["));
     EXPECT_EQ(group["worst"]["overrides"], runs[worst].ReproducingOverrides());
   }
   const std::string md = ReadFile(dir.path() / "out" / "summary.md");
   EXPECT_THAT(md, HasSubstr("## controller.solution=yaw"));
-  EXPECT_THAT(md, HasSubstr(fmt::format(
-                      "| peak e_y [mm] | {:.2f} |",
-                      j["groups"][1]["stats"]["max_abs_e_y_mm"]["mean"].get<double>())));
+  EXPECT_THAT(
+      md, HasSubstr(fmt::format("| peak e_y [mm] | {:.2f} |",
+                                j["groups"][1]["stats"]["max_abs_e_y_mm"]["mean"].get<double>())));
   EXPECT_THAT(md, HasSubstr("## Worst run of the sweep"));
   // sweep.yaml is the resolved sweep file.
   EXPECT_EQ(ExpandSweep(LoadSweep((dir.path() / "out" / "sweep.yaml").string()))[5].overrides,
@@ -567,8 +626,7 @@ TEST(RunSweep, SummaryStatisticsAreThoseOfRunsCsv) {
 TEST(SweepCommand, RunsWritesTheTablesAndPrintsTheSummary) {
   TempDir dir;
   const std::string file = WriteFile(
-      dir.path() / "s.yaml",
-      ShortSweep("grid:\n  trajectory.speed: [0.2, 0.3]\n" + kMonteCarlo));
+      dir.path() / "s.yaml", ShortSweep("grid:\n  trajectory.speed: [0.2, 0.3]\n" + kMonteCarlo));
   const std::string out = dir / "out";
   const auto r = RunCli({"sweep", file, "--out", out, "--no-plots", "--jobs", "2"});
   EXPECT_EQ(r.exit_code, 0) << r.err;

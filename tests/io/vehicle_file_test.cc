@@ -80,7 +80,8 @@ TEST(VehicleFile, InertiaFormsGiveTheirFormulas) {
   TempDir dir;
   const double m = 18.7;
   const Matrix3 box =
-      LoadVehicleFile(RsmWith(dir, "inertia", "{shape: box, size: [0.6, 0.2, 0.3]}")).params.inertia_G;
+      LoadVehicleFile(RsmWith(dir, "inertia", "{shape: box, size: [0.6, 0.2, 0.3]}"))
+          .params.inertia_G;
   EXPECT_DOUBLE_EQ(box(0, 0), m * (0.04 + 0.09) / 12.0);
   EXPECT_DOUBLE_EQ(box(1, 1), m * (0.36 + 0.09) / 12.0);
   EXPECT_DOUBLE_EQ(box(2, 2), m * (0.36 + 0.04) / 12.0);
@@ -92,9 +93,10 @@ TEST(VehicleFile, InertiaFormsGiveTheirFormulas) {
   const Matrix3 diag =
       LoadVehicleFile(RsmWith(dir, "inertia", "{diagonal: [0.1, 0.6, 0.7]}")).params.inertia_G;
   EXPECT_EQ(diag, Vector3(0.1, 0.6, 0.7).asDiagonal().toDenseMatrix());
-  const Matrix3 full = LoadVehicleFile(RsmWith(dir, "inertia",
-                                               "{matrix: [[0.1, 0.01, 0], [0.01, 0.6, 0], [0, 0, 0.7]]}"))
-                           .params.inertia_G;
+  const Matrix3 full =
+      LoadVehicleFile(
+          RsmWith(dir, "inertia", "{matrix: [[0.1, 0.01, 0], [0.01, 0.6, 0], [0, 0, 0.7]]}"))
+          .params.inertia_G;
   EXPECT_EQ(full(0, 1), 0.01);
   EXPECT_EQ(full(2, 2), 0.7);
   // Weight as a number, buoyancy as a number, thrust limits.
@@ -104,13 +106,15 @@ TEST(VehicleFile, InertiaFormsGiveTheirFormulas) {
   EXPECT_EQ(lim.thrusters[1].min_force, -7.0);
   EXPECT_TRUE(std::isinf(lim.thrusters[1].max_force));
   // A direction is normalised on load.
-  EXPECT_EQ(LoadVehicleFile(RsmWith(dir, "thrusters[2].direction", "[0, 0, 3]")).params.thrusters[2].direction,
+  EXPECT_EQ(LoadVehicleFile(RsmWith(dir, "thrusters[2].direction", "[0, 0, 3]"))
+                .params.thrusters[2]
+                .direction,
             Vector3(0, 0, 1));
 }
 
 struct BadCase {
   const char* what;
-  const char* key;      // key to replace (YAML value) or remove (empty value)
+  const char* key;  // key to replace (YAML value) or remove (empty value)
   const char* value;
   const char* message;  // expected message after "FILE: "
 };
@@ -182,7 +186,8 @@ TEST(VehicleFile, QuotedNumberIsAString) {
     LoadVehicleFile(file);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), file + ": mass: expected a number > 0 [kg], got the string '18.7'");
+    EXPECT_EQ(std::string(e.what()),
+              file + ": mass: expected a number > 0 [kg], got the string '18.7'");
   }
 }
 
@@ -193,7 +198,8 @@ TEST(VehicleFile, MissingAndMalformedFiles) {
     LoadVehicleFile(missing);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), missing + ": cannot read the file (No such file or directory)");
+    EXPECT_EQ(std::string(e.what()),
+              missing + ": cannot read the file (No such file or directory)");
   }
   const std::string broken = WriteFile(dir.path() / "broken.yaml", "name: [RSM\nmass: 1\n");
   try {

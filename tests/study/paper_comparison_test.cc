@@ -23,11 +23,13 @@ TEST(PaperComparison, TheClaimsOfSection5Hold) {
   std::map<std::string, Metrics> m;
   for (const StudyRunOutcome& o : r.runs) {
     m[o.label] = o.result.metrics;
-    std::printf("%-5s %-18s peak |e| x %.2f y %.2f z %.2f mm, yaw error %.2f deg, roll %.2f deg, "
-                "thrust %.2f N\n", o.label.c_str(), o.StatusText().c_str(),
-                1e3 * o.result.metrics.max_abs_e_x_m, 1e3 * o.result.metrics.max_abs_e_y_m,
-                1e3 * o.result.metrics.max_abs_e_z_m, o.result.metrics.max_abs_e_psi_deg,
-                o.result.metrics.max_abs_phi_deg, o.result.metrics.max_thruster_force_N);
+    std::printf(
+        "%-5s %-18s peak |e| x %.2f y %.2f z %.2f mm, yaw error %.2f deg, roll %.2f deg, "
+        "thrust %.2f N\n",
+        o.label.c_str(), o.StatusText().c_str(), 1e3 * o.result.metrics.max_abs_e_x_m,
+        1e3 * o.result.metrics.max_abs_e_y_m, 1e3 * o.result.metrics.max_abs_e_z_m,
+        o.result.metrics.max_abs_e_psi_deg, o.result.metrics.max_abs_phi_deg,
+        o.result.metrics.max_thruster_force_N);
   }
   ASSERT_EQ(m.size(), 5u);
   for (const char* label : {"H_p", "H_r", "LOS", "SMC"}) {

@@ -17,11 +17,11 @@ namespace handy::io {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using handy::testing::ReadFile;
 using handy::testing::RunCli;
 using handy::testing::TempDir;
 using handy::testing::WriteFile;
+using ::testing::HasSubstr;
 
 const std::string kBase = std::string(HANDY_SOURCE_DIR) + "/scenarios/paper-hp.yaml";
 const std::string kLine = std::string(HANDY_SOURCE_DIR) + "/scenarios/parallel-hp-0.1.yaml";
@@ -49,15 +49,16 @@ TEST(StudyFile, RunsAndOverridesInOrder) {
   const std::string file = WriteFile(
       dir.path() / "s.yaml",
       ShortStudy("  - {label: A, set: {controller.solution: yaw, trajectory.speed: 0.2}}\n"
-                 "  - label: B\n    scenario: " + kLine + "\n    expect: failed\n    note: hi\n"));
+                 "  - label: B\n    scenario: " +
+                 kLine + "\n    expect: failed\n    note: hi\n"));
   const Study s = LoadStudy(file, {"simulation.dt=0.02"});
   ASSERT_EQ(s.runs.size(), 2u);
   EXPECT_EQ(s.name, "short");
   EXPECT_EQ(s.runs[0].scenario_file, kBase);
-  EXPECT_EQ(s.runs[0].overrides,
-            (std::vector<std::string>{"name=short-A", "simulation.duration=3",
-                                      "controller.solution=yaw", "trajectory.speed=0.2",
-                                      "simulation.dt=0.02"}));
+  EXPECT_EQ(
+      s.runs[0].overrides,
+      (std::vector<std::string>{"name=short-A", "simulation.duration=3", "controller.solution=yaw",
+                                "trajectory.speed=0.2", "simulation.dt=0.02"}));
   EXPECT_EQ(s.runs[0].override_origins,
             (std::vector<std::string>{"name", "set", "runs[0].set", "runs[0].set", "--set"}));
   EXPECT_EQ(s.runs[1].scenario_file, kLine);
@@ -75,9 +76,9 @@ TEST(StudyFile, RunsAndOverridesInOrder) {
 
 TEST(StudyFile, AMapOverrideReplacesTheWholeSection) {
   TempDir dir;
-  const std::string file = WriteFile(
-      dir.path() / "s.yaml",
-      ShortStudy("  - {label: A, set: {controller: {kind: handy, solution: none}}}\n"));
+  const std::string file =
+      WriteFile(dir.path() / "s.yaml",
+                ShortStudy("  - {label: A, set: {controller: {kind: handy, solution: none}}}\n"));
   const std::vector<Scenario> sc = ValidateStudy(LoadStudy(file));
   EXPECT_EQ(sc[0].controller.handy_solution, "none");
   // The base's tracking point is gone with its section: the default applies.
@@ -162,15 +163,16 @@ TEST(StudyFile, CommandLineOverrideErrorsNameTheOverride) {
 /// crosses the simulator's 89 deg limit (the Euler-angle singularity) at t = 0.11 s, a
 /// numerical failure inside the study.
 const std::string kFailingRun =
-    "  - {label: tips-over, set: {initial.attitude_deg: [0, 85, 0], initial.nu: [0, 0, 0, 0, 1, 0]}}\n";
+    "  - {label: tips-over, set: {initial.attitude_deg: [0, 85, 0], initial.nu: [0, 0, 0, 0, 1, "
+    "0]}}\n";
 
 nlohmann::json ReadJson(const fs::path& file) { return nlohmann::json::parse(ReadFile(file)); }
 
 TEST(RunStudy, AFailedRunIsReportedAndTheOthersComplete) {
   TempDir dir;
   const std::string file = WriteFile(
-      dir.path() / "s.yaml",
-      ShortStudy("  - {label: H_p}\n" + kFailingRun + "  - {label: H_r, set: {controller.solution: yaw}}\n"));
+      dir.path() / "s.yaml", ShortStudy("  - {label: H_p}\n" + kFailingRun +
+                                        "  - {label: H_r, set: {controller.solution: yaw}}\n"));
   const Study study = LoadStudy(file);
   const StudyResult r = RunStudy(study, ValidateStudy(study), dir.path() / "out", {});
   ASSERT_EQ(r.runs.size(), 3u);
@@ -218,9 +220,10 @@ TEST(RunStudy, TableCarriesEachRunsMetricsAndJobsDoNotMatter) {
   TempDir dir;
   const std::string file = WriteFile(
       dir.path() / "s.yaml",
-      ShortStudy("  - {label: H_p}\n  - {label: H_r, set: {controller.solution: yaw}}\n"
-                 "  - {label: no-H, set: {controller.solution: none, initial.E_offset: [0, 0.2, 0]}}\n",
-                 6.0));
+      ShortStudy(
+          "  - {label: H_p}\n  - {label: H_r, set: {controller.solution: yaw}}\n"
+          "  - {label: no-H, set: {controller.solution: none, initial.E_offset: [0, 0.2, 0]}}\n",
+          6.0));
   const Study study = LoadStudy(file);
   const std::vector<Scenario> scenarios = ValidateStudy(study);
   StudyOptions one, three;
@@ -237,10 +240,10 @@ TEST(RunStudy, TableCarriesEachRunsMetricsAndJobsDoNotMatter) {
     const nlohmann::json m = ReadJson(dir.path() / "three" / label / "metrics.json");
     EXPECT_EQ(row["folder"], label);
     EXPECT_EQ(m["scenario"], "short-" + label);
-    for (const char* key : {"max_abs_e_x_m", "max_abs_e_y_m", "max_abs_e_z_m", "rms_e_x_m",
-                            "rms_e_y_m", "rms_e_z_m", "max_abs_e_psi_deg", "max_abs_phi_deg",
-                            "max_abs_theta_deg", "max_thruster_force_N", "thrust_effort_N2s",
-                            "sim_time_s", "wall_time_s", "steps"}) {
+    for (const char* key :
+         {"max_abs_e_x_m", "max_abs_e_y_m", "max_abs_e_z_m", "rms_e_x_m", "rms_e_y_m", "rms_e_z_m",
+          "max_abs_e_psi_deg", "max_abs_phi_deg", "max_abs_theta_deg", "max_thruster_force_N",
+          "thrust_effort_N2s", "sim_time_s", "wall_time_s", "steps"}) {
       EXPECT_EQ(row[key], m[key]) << label << " " << key;
     }
     EXPECT_EQ(row["controller"], m["controller"]);
@@ -289,8 +292,9 @@ TEST(RunStudy, ANonEmptyOutputFolderIsRefusedBeforeRunning) {
 
 TEST(CompareCommand, BadStudyExitsTwoAndWritesNothing) {
   TempDir dir;
-  const std::string file = WriteFile(
-      dir.path() / "s.yaml", ShortStudy("  - {label: A}\n  - {label: B, set: {controller.kind: lqr}}\n"));
+  const std::string file =
+      WriteFile(dir.path() / "s.yaml",
+                ShortStudy("  - {label: A}\n  - {label: B, set: {controller.kind: lqr}}\n"));
   const std::string out = dir / "out";
   const auto r = RunCli({"compare", file, "--out", out, "--no-plots"});
   EXPECT_EQ(r.exit_code, 2) << r.err;

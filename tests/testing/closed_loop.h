@@ -77,7 +77,8 @@ double PeakAbs(const std::vector<Sample>& log, F f, double t0 = -1e300, double t
 /// Peak of |error(i)| (e = eta_d - eta_E, angles wrapped) over [t0, t1].
 inline double PeakError(const std::vector<Sample>& log, int i, double t0 = -1e300,
                         double t1 = 1e300) {
-  return PeakAbs(log, [i](const Sample& s) { return s.error(i); }, t0, t1);
+  return PeakAbs(
+      log, [i](const Sample& s) { return s.error(i); }, t0, t1);
 }
 
 /// The times at which the paper scan's yaw-rate reference jumps (rail/turn junctions) [s].

@@ -16,13 +16,13 @@ namespace handy::testing {
 inline VehicleParams RsmParams() {
   VehicleParams p;
   p.name = "RSM";
-  p.mass = 18.7;                    // Table 1
-  p.r_G = Vector3(0.0, 0.0, 0.0125);  // Table 1
+  p.mass = 18.7;                            // Table 1
+  p.r_G = Vector3(0.0, 0.0, 0.0125);        // Table 1
   const double m = 18.7, r = 0.1, L = 0.6;  // hull cylinder (notes section 3)
-  p.inertia_G = Vector3(m * r * r / 2.0, m * (3 * r * r + L * L) / 12.0,
-                        m * (3 * r * r + L * L) / 12.0)
-                    .asDiagonal();
-  p.added_mass << -1.88, -18.8, -18.8, 0.0, -0.564, -0.564;        // Table 1
+  p.inertia_G =
+      Vector3(m * r * r / 2.0, m * (3 * r * r + L * L) / 12.0, m * (3 * r * r + L * L) / 12.0)
+          .asDiagonal();
+  p.added_mass << -1.88, -18.8, -18.8, 0.0, -0.564, -0.564;            // Table 1
   p.quadratic_damping << -20.4, -156.0, -156.0, -0.388, -8.41, -8.41;  // Table 1
   p.weight = m * 9.81;
   p.buoyancy = 1025.0 * kPi * r * r * L * 9.81;  // 189.54 N

@@ -8,8 +8,8 @@
 
 #include "handy/actuation/thrusters.h"
 #include "handy/guidance/solutions.h"
-#include "vehicles/shipped_vehicles.h"
 #include "testing/fixtures.h"
+#include "vehicles/shipped_vehicles.h"
 
 namespace handy {
 namespace {
@@ -139,8 +139,8 @@ TEST(ActuationAnalysis, BlueRov2WithOriginAtCgCouplesSurgeAndPitch) {
   EXPECT_EQ(a.combinations[0].description, "surge and pitch only together: M = 0.085 X");
   // Then the paper task at E = [0.2, 0, 0.2] has no solution: surge is missing, roll is about
   // the surge axis (rule 3) and yaw would need the lever e_y = 0 (rule 1).
-  const SolutionSet set = EnumerateSolutions(a, (DofMask() << 1, 1, 1, 0, 0, 1).finished(),
-                                             Vector3(0.2, 0, 0.2));
+  const SolutionSet set =
+      EnumerateSolutions(a, (DofMask() << 1, 1, 1, 0, 0, 1).finished(), Vector3(0.2, 0, 0.2));
   EXPECT_TRUE(set.solutions.empty());
   ASSERT_EQ(set.reasons.size(), 1u);
   EXPECT_NE(set.reasons[0].find("surge cannot be compensated"), std::string::npos);

@@ -22,7 +22,8 @@ const std::string kGood =
     "  - {name: B, position: [-0.3, 0.2, 0], direction: [1, 0, 0]}\n";
 
 std::string ErrorOf(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("handy_bad_vehicle_" + name + ".yaml");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("handy_bad_vehicle_" + name + ".yaml");
   std::ofstream(path) << text;
   try {
     io::LoadVehicleFile(path.string());
@@ -64,27 +65,27 @@ TEST(BadVehicleFiles, DuplicateThruster) {
 }
 
 TEST(BadVehicleFiles, MinAboveMax) {
-  const std::string e = ErrorOf("minmax", Vehicle(kGood + "  - {name: C, position: [0, 0, 0], "
-                                                          "direction: [0, 0, 1], min: 5, max: 1}\n"));
+  const std::string e =
+      ErrorOf("minmax", Vehicle(kGood + "  - {name: C, position: [0, 0, 0], "
+                                        "direction: [0, 0, 1], min: 5, max: 1}\n"));
   EXPECT_NE(e.find("thrusters[2]"), std::string::npos) << e;
   EXPECT_NE(e.find("min"), std::string::npos) << e;
   EXPECT_NE(e.find("min <= max"), std::string::npos) << e;
 }
 
 TEST(BadVehicleFiles, InertiaNotPositiveDefinite) {
-  const std::string e =
-      ErrorOf("inertia", Vehicle(kGood, "  diagonal: [0.1, -0.5, 0.5]\n"));
+  const std::string e = ErrorOf("inertia", Vehicle(kGood, "  diagonal: [0.1, -0.5, 0.5]\n"));
   EXPECT_NE(e.find("inertia"), std::string::npos) << e;
-  const std::string m = ErrorOf(
-      "inertia_matrix", Vehicle(kGood, "  matrix: [[1, 2, 0], [2, 1, 0], [0, 0, 1]]\n"));
+  const std::string m =
+      ErrorOf("inertia_matrix", Vehicle(kGood, "  matrix: [[1, 2, 0], [2, 1, 0], [0, 0, 1]]\n"));
   EXPECT_NE(m.find("inertia"), std::string::npos) << m;
   EXPECT_NE(m.find("positive definite"), std::string::npos) << m;
 }
 
 TEST(BadVehicleFiles, NothingActuated) {
   // One thruster off the axis: X and N only together, no DOF on its own.
-  const std::string e = ErrorOf(
-      "nothing", Vehicle("  - {name: A, position: [0, 1, 0], direction: [1, 0, 0]}\n"));
+  const std::string e =
+      ErrorOf("nothing", Vehicle("  - {name: A, position: [0, 1, 0], direction: [1, 0, 0]}\n"));
   EXPECT_NE(e.find("thrusters"), std::string::npos) << e;
   EXPECT_NE(e.find("actuate no DOF"), std::string::npos) << e;
 }

@@ -72,9 +72,8 @@ TEST(OpenLoop, RestIsConservedExactly) {
 
 TEST(OpenLoop, StepsAreHeldAndReproducibleBitForBit) {
   const VehicleModel model(testing::RsmParams());
-  const std::vector<ThrustStep> steps = {{1.0, Forces({4, 4, 0, 0})},
-                                         {3.0, Forces({4, 2, 3, -3})},
-                                         {6.0, Forces({0, 0, 6, 6})}};
+  const std::vector<ThrustStep> steps = {
+      {1.0, Forces({4, 4, 0, 0})}, {3.0, Forces({4, 2, 3, -3})}, {6.0, Forces({0, 0, 6, 6})}};
   SimulationConfig sc;
   sc.duration = 10.0;
   OpenLoopController a(model.params().thrusters, steps), b(model.params().thrusters, steps);
@@ -118,8 +117,9 @@ TEST(OpenLoop, ConstantSurgeThrustReachesTheDragSpeed) {
 
 TEST(OpenLoop, StepNeverAllocates) {
   const VehicleModel model(testing::RsmParams());
-  OpenLoopController c(model.params().thrusters,
-                       std::vector<ThrustStep>{{0.0, Forces({1, 1, 0, 0})}, {0.5, Forces({1, 2, 3, 4})}});
+  OpenLoopController c(
+      model.params().thrusters,
+      std::vector<ThrustStep>{{0.0, Forces({1, 1, 0, 0})}, {0.5, Forces({1, 2, 3, 4})}});
   ControlInput in;
   ControlOutput out;
   c.Step(in, 0.01, &out);  // warm-up
@@ -143,7 +143,9 @@ TEST(OpenLoop, BadForcesNameTheKey) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(key_of([&] { OpenLoopController(t, Forces({1, 2, 3})); }).substr(0, 19),
+  EXPECT_EQ(key_of([&] {
+              OpenLoopController(t, Forces({1, 2, 3}));
+            }).substr(0, 19),
             "controller.forces |");
   const std::string over = key_of([&] { OpenLoopController(t, Forces({0, 25, 0, 0})); });
   EXPECT_NE(over.find("controller.forces[1] (T2)"), std::string::npos) << over;
@@ -151,17 +153,18 @@ TEST(OpenLoop, BadForcesNameTheKey) {
   const std::string nan = key_of([&] { OpenLoopController(t, Forces({0, NAN, 0, 0})); });
   EXPECT_NE(nan.find("controller.forces[1] (T2)"), std::string::npos) << nan;
   const std::string order = key_of([&] {
-    OpenLoopController(t, std::vector<ThrustStep>{{2.0, Forces({0, 0, 0, 0})},
-                                                  {1.0, Forces({0, 0, 0, 0})}});
+    OpenLoopController(
+        t, std::vector<ThrustStep>{{2.0, Forces({0, 0, 0, 0})}, {1.0, Forces({0, 0, 0, 0})}});
   });
   EXPECT_NE(order.find("controller.steps[1].t"), std::string::npos) << order;
   const std::string count = key_of([&] {
-    OpenLoopController(t, std::vector<ThrustStep>{{0.0, Forces({0, 0, 0, 0})},
-                                                  {1.0, Forces({0, 0})}});
+    OpenLoopController(t,
+                       std::vector<ThrustStep>{{0.0, Forces({0, 0, 0, 0})}, {1.0, Forces({0, 0})}});
   });
   EXPECT_NE(count.find("controller.steps[1].forces"), std::string::npos) << count;
-  EXPECT_NE(key_of([&] { OpenLoopController(t, std::vector<ThrustStep>{}); }).find("controller.steps"),
-            std::string::npos);
+  EXPECT_NE(
+      key_of([&] { OpenLoopController(t, std::vector<ThrustStep>{}); }).find("controller.steps"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -134,8 +134,8 @@ TEST(Solutions, RsmWithLateralOffsetNeedsExactH) {
   // equal to e_y p_c = 0.1 * (-1/e_z) = -0.5 with Algorithm 1.
   const Solution* roll = Find(set, "roll");
   ASSERT_NE(roll, nullptr);
-  const Vector6 nu_c = roll->H_algorithm1 * TrackingTransformInverse(E) *
-                       roll->h_E.asDiagonal() * Vector6::Unit(kSway);
+  const Vector6 nu_c = roll->H_algorithm1 * TrackingTransformInverse(E) * roll->h_E.asDiagonal() *
+                       Vector6::Unit(kSway);
   EXPECT_NEAR((TrackingTransform(E) * nu_c)(kHeave), -0.5, 1e-12);
 }
 
@@ -158,8 +158,8 @@ TEST(Solutions, FailedVerticalHasNoSolutionAndSaysWhy) {
   EXPECT_NE(set.reasons[0].find("yaw: rule 3"), std::string::npos) << set.reasons[0];
   EXPECT_NE(set.reasons[0].find("roll: not actuated (rule 2)"), std::string::npos);
   // Sway alone could be compensated by yaw, but then two missing need two rotations.
-  const SolutionSet two = EnumerateSolutions(a.independent, Mask({kSway, kHeave}),
-                                             Vector3(0.2, 0.1, 0.2));
+  const SolutionSet two =
+      EnumerateSolutions(a.independent, Mask({kSway, kHeave}), Vector3(0.2, 0.1, 0.2));
   ASSERT_EQ(two.reasons.size(), 1u);
   EXPECT_NE(two.reasons[0].find("heave cannot be compensated"), std::string::npos);
   ASSERT_EQ(set.notes.size(), 1u);
@@ -273,13 +273,13 @@ TEST(Solutions, SelectByNameAndAuto) {
     EXPECT_EQ(e.key(), "controller.solution");
     EXPECT_NE(e.message().find("valid: 'roll' and 'yaw'"), std::string::npos) << e.what();
   }
-  const SolutionSet torpedo = EnumerateSolutions(ActuatedOf("torpedo-x4.yaml"), kPaperTask,
-                                                 Vector3(0.8, 0, 0.1));
+  const SolutionSet torpedo =
+      EnumerateSolutions(ActuatedOf("torpedo-x4.yaml"), kPaperTask, Vector3(0.8, 0, 0.1));
   EXPECT_EQ(SelectSolution(torpedo, "pitch+yaw", "k", nullptr), Mask({kPitch, kYaw}));
-  EXPECT_THROW(SelectSolution(EnumerateSolutions(testing::RsmActuated(), Mask({kSurge, kPitch}),
-                                                 kPaperE),
-                              "auto", "controller.solution", nullptr),
-               ConfigError);
+  EXPECT_THROW(
+      SelectSolution(EnumerateSolutions(testing::RsmActuated(), Mask({kSurge, kPitch}), kPaperE),
+                     "auto", "controller.solution", nullptr),
+      ConfigError);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -363,7 +363,8 @@ TEST(SolutionProperties, RandomLayoutsPointsAndTasks) {
         if (s.pairs.size() > 1) ++c.two_at_once;
         // The exact H everywhere.
         EXPECT_LT(PropertyViolation(s.H_exact, h_OB, s.h_E, E, &rng), 1e-9)
-            << "E = " << E.transpose() << "\n" << s.Describe();
+            << "E = " << E.transpose() << "\n"
+            << s.Describe();
         // Algorithm 1 exactly where it is exact, and failing elsewhere.
         const double alg1 = PropertyViolation(s.H_algorithm1, h_OB, s.h_E, E, &rng);
         EXPECT_EQ(s.algorithm1_exact, Algorithm1ExactByStructure(s, E)) << s.Describe();
@@ -407,16 +408,18 @@ TEST(SolutionProperties, RandomLayoutsPointsAndTasks) {
         const bool solvable = lu.rank() == A.rows();
         bool returned = false;
         for (const auto& s : set.solutions) returned = returned || s.freed == freed;
-        EXPECT_EQ(returned, solvable) << "freed " << freed.transpose() << " E " << E.transpose()
-                                      << "\n" << set.Report();
+        EXPECT_EQ(returned, solvable)
+            << "freed " << freed.transpose() << " E " << E.transpose() << "\n"
+            << set.Report();
         ++c.subsets_checked;
       }
     }
   }
-  std::printf("layouts %d, sets %d, solutions %d (two at once %d; Algorithm 1 exact %d, not "
-              "exact %d), fully actuated %d, no solution %d, freed sets checked %d\n",
-              c.layouts, c.solution_sets, c.solutions, c.two_at_once, c.alg1_exact,
-              c.alg1_inexact, c.fully_actuated, c.none, c.subsets_checked);
+  std::printf(
+      "layouts %d, sets %d, solutions %d (two at once %d; Algorithm 1 exact %d, not "
+      "exact %d), fully actuated %d, no solution %d, freed sets checked %d\n",
+      c.layouts, c.solution_sets, c.solutions, c.two_at_once, c.alg1_exact, c.alg1_inexact,
+      c.fully_actuated, c.none, c.subsets_checked);
   // The sample must exercise every case, or the test proves little.
   EXPECT_GT(c.solutions, 1000);
   EXPECT_GT(c.two_at_once, 100);

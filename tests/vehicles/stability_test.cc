@@ -64,7 +64,8 @@ TEST(StaticStability, RsmPitchUnstableAboveAbout037) {
 }
 
 TEST(StaticStability, MatchesClosedFormForShippedVehicles) {
-  for (const char* f : {"rsm.yaml", "bluerov2.yaml", "torpedo-x4.yaml", "rsm-failed-vertical.yaml"}) {
+  for (const char* f :
+       {"rsm.yaml", "bluerov2.yaml", "torpedo-x4.yaml", "rsm-failed-vertical.yaml"}) {
     for (double U : {0.0, 0.25, 0.6}) CheckAgainstClosedForm(testing::LoadShipped(f), U);
   }
 }

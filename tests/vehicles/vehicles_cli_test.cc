@@ -34,7 +34,8 @@ std::string ReadFile(const std::string& path) {
 }
 
 TEST(VehiclesCli, SolutionsRsmListsHpAndHr) {
-  const Result r = Cli("solutions " + V("rsm.yaml") + " --task surge,sway,heave,yaw --point 0.2,0,0.2");
+  const Result r =
+      Cli("solutions " + V("rsm.yaml") + " --task surge,sway,heave,yaw --point 0.2,0,0.2");
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("2 solutions:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("solution 'roll': sway by roll (lever e_z = 0.2 m)"), std::string::npos);
@@ -52,7 +53,8 @@ TEST(VehiclesCli, SolutionsTorpedoNeedsExactH) {
   const Result r = Cli("solutions " + V("torpedo-x4.yaml") + " --point 0.8,0,0.1");
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("solution 'yaw+pitch': sway by yaw (lever e_x = 0.8 m) and heave by pitch"),
-            std::string::npos) << r.out;
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("0.1 q_c in the surge of E"), std::string::npos) << r.out;
 }
 
@@ -75,7 +77,9 @@ TEST(VehiclesCli, CheckRsmAtPaperSpeedHasNoWarning) {
   EXPECT_NE(r.out.find("no warnings"), std::string::npos) << r.out;
   const Result lever = Cli("check " + V("rsm.yaml") + " --point 0.2,0,0.02");
   EXPECT_NE(lever.out.find("warning: solution 'roll': roll compensates sway through the lever arm "
-                           "e_z = 0.02 m"), std::string::npos) << lever.out;
+                           "e_z = 0.02 m"),
+            std::string::npos)
+      << lever.out;
 }
 
 TEST(VehiclesCli, BadInputExitsTwo) {
@@ -118,7 +122,8 @@ TEST(VehiclesCli, UnusableNamedSolutionListsTheValidOnes) {
   EXPECT_NE(r.out.find("roll cannot compensate"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("rule 2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("valid for this vehicle, task and tracking point: 'yaw+pitch'"),
-            std::string::npos) << r.out;
+            std::string::npos)
+      << r.out;
 }
 
 TEST(VehiclesCli, OpenLoopScenario) {

@@ -60,12 +60,14 @@ Outcome Simulate(const std::string& file, const DofMask& task, const Vector3& E,
   o.max_e_psi_deg = Deg(testing::PeakError(run.log, 5, settle));
   o.max_roll_deg = Deg(testing::PeakAbs(run.log, [](const Sample& s) { return s.eta(3); }));
   o.max_pitch_deg = Deg(testing::PeakAbs(run.log, [](const Sample& s) { return s.eta(4); }));
-  o.max_force = testing::PeakAbs(run.log, [](const Sample& s) { return s.control.u.cwiseAbs().maxCoeff(); });
-  std::printf("%-26s %-10s exact_H=%d: status %d, max |e| = %.4f %.4f %.4f m, |e_psi| %.2f deg, "
-              "|roll| %.2f deg, |pitch| %.2f deg, |F| %.2f N %s\n",
-              file.c_str(), solution.c_str(), exact_H ? 1 : 0, static_cast<int>(o.status),
-              o.max_e[0], o.max_e[1], o.max_e[2], o.max_e_psi_deg, o.max_roll_deg,
-              o.max_pitch_deg, o.max_force, o.message.c_str());
+  o.max_force =
+      testing::PeakAbs(run.log, [](const Sample& s) { return s.control.u.cwiseAbs().maxCoeff(); });
+  std::printf(
+      "%-26s %-10s exact_H=%d: status %d, max |e| = %.4f %.4f %.4f m, |e_psi| %.2f deg, "
+      "|roll| %.2f deg, |pitch| %.2f deg, |F| %.2f N %s\n",
+      file.c_str(), solution.c_str(), exact_H ? 1 : 0, static_cast<int>(o.status), o.max_e[0],
+      o.max_e[1], o.max_e[2], o.max_e_psi_deg, o.max_roll_deg, o.max_pitch_deg, o.max_force,
+      o.message.c_str());
   return o;
 }
 
@@ -109,17 +111,18 @@ TEST(VehiclesClosedLoop, BlueRov2NoCompensation) {
 // of E and the surge error peaks higher than with the exact H.
 TEST(VehiclesClosedLoop, TorpedoTwoCompensations) {
   const auto scan = testing::PaperScan();
-  const Outcome o = Simulate("torpedo-x4.yaml", kPaperTask, kTorpedoE, "yaw+pitch", true, *scan, 0.25);
+  const Outcome o =
+      Simulate("torpedo-x4.yaml", kPaperTask, kTorpedoE, "yaw+pitch", true, *scan, 0.25);
   ASSERT_EQ(o.status, SimulationStatus::kFinished) << o.message;
   for (int i = 0; i < 3; ++i) EXPECT_LT(o.max_e[i], 0.01);
   EXPECT_LT(o.max_force, 30.0 + 1e-9);
 
   const auto line = MakeStraightLine(StraightLineParams{});
   const Vector3 off(0, 0.2, 0.2);
-  const Outcome ex = Simulate("torpedo-x4.yaml", kPaperTask, kTorpedoE, "yaw+pitch", true, *line,
-                              0.25, 0.0, off);
-  const Outcome settled = Simulate("torpedo-x4.yaml", kPaperTask, kTorpedoE, "yaw+pitch", true,
-                                   *line, 0.25, 40.0, off);
+  const Outcome ex =
+      Simulate("torpedo-x4.yaml", kPaperTask, kTorpedoE, "yaw+pitch", true, *line, 0.25, 0.0, off);
+  const Outcome settled =
+      Simulate("torpedo-x4.yaml", kPaperTask, kTorpedoE, "yaw+pitch", true, *line, 0.25, 40.0, off);
   ASSERT_EQ(ex.status, SimulationStatus::kFinished) << ex.message;
   for (int i = 0; i < 3; ++i) EXPECT_LT(settled.max_e[i], 0.002) << i;  // converged after 40 s
   const Outcome down_exact = Simulate("torpedo-x4.yaml", kPaperTask, kTorpedoE, "yaw+pitch", true,
@@ -167,7 +170,7 @@ TEST(VehiclesClosedLoop, FailedVerticalRefusesPaperTaskAndRunsWhatItCan) {
   ASSERT_EQ(sway.status, SimulationStatus::kFinished) << sway.message;
   EXPECT_LT(sway.max_e[0], 0.03);  // stated tolerance: 3 cm (T3 rolls the hull about 30 deg)
   EXPECT_LT(sway.max_e[1], 0.03);
-  EXPECT_GT(sway.max_e[2], 1.0);   // heave is not controlled: the buoyant hull rises
+  EXPECT_GT(sway.max_e[2], 1.0);  // heave is not controlled: the buoyant hull rises
   const auto line = MakeStraightLine(StraightLineParams{});
   const Outcome yaw = Simulate("rsm-failed-vertical.yaml", Mask({kSurge, kYaw}), kPaperE, "none",
                                false, *line, 0.25);

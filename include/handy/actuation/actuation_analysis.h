@@ -21,17 +21,17 @@ struct WrenchCombination {
   /// Coefficients on the six wrench components X, Y, Z, K, M, N (zero on independent DOFs);
   /// reduced row-echelon form: 1 on the pivot, 0 on the other combinations' pivots.
   Vector6 coefficients = Vector6::Zero();
-  int pivot = -1;                 ///< the DOF whose value parametrises this combination
+  int pivot = -1;  ///< the DOF whose value parametrises this combination
   /// "heave and roll only together: K = -0.2 Z" (units N m per N, etc.).
   std::string description;
 };
 
 struct ActuationAnalysis {
   int num_thrusters = 0;
-  int rank = 0;                            ///< rank of B
-  DofMask independent = DofMask::Zero();   ///< h_OB: e_k in range(B)
-  DofMask coupled = DofMask::Zero();       ///< produced only in a fixed combination
-  DofMask unactuated = DofMask::Zero();    ///< never produced (row of range(B) is zero)
+  int rank = 0;                           ///< rank of B
+  DofMask independent = DofMask::Zero();  ///< h_OB: e_k in range(B)
+  DofMask coupled = DofMask::Zero();      ///< produced only in a fixed combination
+  DofMask unactuated = DofMask::Zero();   ///< never produced (row of range(B) is zero)
   std::vector<WrenchCombination> combinations;
 
   /// Human-readable report, several lines: rank, independent, combinations, unactuated.

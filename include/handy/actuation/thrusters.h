@@ -12,7 +12,7 @@ namespace handy {
 /// One fixed thruster: a force of magnitude u along `direction`, applied at `position`.
 struct Thruster {
   std::string name;
-  Vector3 position = Vector3::Zero();   ///< [m] point of application in the body frame
+  Vector3 position = Vector3::Zero();    ///< [m] point of application in the body frame
   Vector3 direction = Vector3::UnitX();  ///< unit thrust direction in the body frame
   double min_force = -std::numeric_limits<double>::infinity();  ///< [N]
   double max_force = std::numeric_limits<double>::infinity();   ///< [N]

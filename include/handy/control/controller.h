@@ -27,14 +27,14 @@ struct ControlInput {
 };
 
 struct ControlOutput {
-  ThrustVector u;                      ///< [N] thruster forces (n_thrusters)
-  Vector6 tau = Vector6::Zero();       ///< B u, the wrench the thrusters produce
-  Vector6 tau_c = Vector6::Zero();     ///< the wrench the control law asked for
+  ThrustVector u;                   ///< [N] thruster forces (n_thrusters)
+  Vector6 tau = Vector6::Zero();    ///< B u, the wrench the thrusters produce
+  Vector6 tau_c = Vector6::Zero();  ///< the wrench the control law asked for
   /// Velocity reference, when the controller has one (Handy: eq. 21; LOS: its commands
   /// [u_d, 0, w_d, 0, 0, r_d]); zero otherwise.
   Vector6 nu_c = Vector6::Zero();
   Vector6 nu_c_dot = Vector6::Zero();
-  bool saturated = false;              ///< a thruster hit its limit this step
+  bool saturated = false;  ///< a thruster hit its limit this step
 };
 
 class Controller {

@@ -21,9 +21,9 @@ enum class Compensation { kNone, kRoll, kYaw, kPitch };
 
 struct HandyControllerParams {
   Vector3 tracking_point = Vector3(0.2, 0.0, 0.2);  ///< [m] E in the body frame (Table 1)
-  Vector6 K = Vector6::Constant(8.0);   ///< [1/s] inner-loop gain (Table 1)
-  Vector6 Kp = Vector6::Constant(8.0);  ///< [1/s] (Table 1)
-  Vector6 Ki = Vector6::Constant(2.0);  ///< [1/s^2] (Table 1)
+  Vector6 K = Vector6::Constant(8.0);               ///< [1/s] inner-loop gain (Table 1)
+  Vector6 Kp = Vector6::Constant(8.0);              ///< [1/s] (Table 1)
+  Vector6 Ki = Vector6::Constant(2.0);              ///< [1/s^2] (Table 1)
   /// DOFs required at E by the task (paper section 2.1: surge, sway, heave, yaw).
   DofMask task = (DofMask() << 1, 1, 1, 0, 0, 1).finished();
   /// The compensating rotations freed (a mask); empty mask = no compensation (H = diag(h_OB),

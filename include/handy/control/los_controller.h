@@ -30,15 +30,15 @@ namespace handy {
 /// Defaults: the project's task (U = 0.25 m/s, R_turn = 1.5 m); derivation in docs/baselines.md.
 struct LosParams {
   Vector3 tracking_point = Vector3(0.2, 0.0, 0.2);  ///< [m] E in the body frame (Table 1)
-  LosGuidanceParams guidance;       ///< outer loop (lookahead, speed law, ILOS/ALOS)
-  double surge_bandwidth = 1.0;     ///< [rad/s] k_u
-  double surge_integral = 0.1;      ///< [1/s^2] k_ui = k_u^2/10 (MSS pole placement, 1.6)
-  double heave_bandwidth = 1.0;     ///< [rad/s] k_w
-  double heave_integral = 0.1;      ///< [1/s^2] k_wi = k_w^2/10
-  double roll_bandwidth = 1.5;      ///< [rad/s] omega_phi
-  double roll_damping = 1.0;        ///< [-] zeta_phi
-  double yaw_bandwidth = 2.0;       ///< [rad/s] omega_psi (>= 2 U/Delta; 3 exceeds H_r's thrust)
-  double yaw_damping = 1.0;         ///< [-] zeta_psi
+  LosGuidanceParams guidance;    ///< outer loop (lookahead, speed law, ILOS/ALOS)
+  double surge_bandwidth = 1.0;  ///< [rad/s] k_u
+  double surge_integral = 0.1;   ///< [1/s^2] k_ui = k_u^2/10 (MSS pole placement, 1.6)
+  double heave_bandwidth = 1.0;  ///< [rad/s] k_w
+  double heave_integral = 0.1;   ///< [1/s^2] k_wi = k_w^2/10
+  double roll_bandwidth = 1.5;   ///< [rad/s] omega_phi
+  double roll_damping = 1.0;     ///< [-] zeta_phi
+  double yaw_bandwidth = 2.0;    ///< [rad/s] omega_psi (>= 2 U/Delta; 3 exceeds H_r's thrust)
+  double yaw_damping = 1.0;      ///< [-] zeta_psi
 };
 
 /// Throws ConfigError ("controller.<field>") on out-of-range parameters.
@@ -67,7 +67,7 @@ class LosController final : public Controller {
   LosParams params_;
   LosGuidance guidance_;
   ThrustAllocator allocator_;
-  Eigen::Matrix4d W_;               ///< (S M⁻¹ E_a)⁻¹, constant
+  Eigen::Matrix4d W_;                  ///< (S M⁻¹ E_a)⁻¹, constant
   Eigen::Matrix<double, 4, 6> SMinv_;  ///< S M⁻¹
   LosGuidanceState gstate_;
   double surge_int_ = 0.0, heave_int_ = 0.0;  ///< [m] integrals of the velocity errors

@@ -69,8 +69,8 @@ struct SmcSurfaces {
   Eigen::Vector4d sigma = Eigen::Vector4d::Zero();  ///< [sigma_x, sigma_z, sigma_phi, sigma_psi]
   Eigen::Vector4d F = Eigen::Vector4d::Zero();      ///< sigma_dot at tau_a = 0
   Eigen::Matrix4d G = Eigen::Matrix4d::Zero();      ///< d sigma_dot / d tau_a
-  Vector3 e = Vector3::Zero();   ///< [m] e~ = Rz(psi_d)ᵀ (p_E - p_E,d)
-  double e_psi = 0.0;            ///< [rad] ssa(psi - psi_d)
+  Vector3 e = Vector3::Zero();                      ///< [m] e~ = Rz(psi_d)ᵀ (p_E - p_E,d)
+  double e_psi = 0.0;                               ///< [rad] ssa(psi - psi_d)
 };
 
 class SlidingModeController final : public Controller {

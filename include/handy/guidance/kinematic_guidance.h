@@ -15,9 +15,9 @@
 namespace handy {
 
 struct GuidanceOutput {
-  Vector6 e = Vector6::Zero();          ///< masked error eta_d - eta_E (angles wrapped)
-  Vector6 xi = Vector6::Zero();         ///< masked PI velocity at E, earth frame
-  Vector6 nu_tilde_E = Vector6::Zero(); ///< J⁻¹ xi (before the body mask)
+  Vector6 e = Vector6::Zero();           ///< masked error eta_d - eta_E (angles wrapped)
+  Vector6 xi = Vector6::Zero();          ///< masked PI velocity at E, earth frame
+  Vector6 nu_tilde_E = Vector6::Zero();  ///< J⁻¹ xi (before the body mask)
   Vector6 nu_c = Vector6::Zero();
   Vector6 nu_c_dot = Vector6::Zero();
 };

@@ -43,14 +43,14 @@ struct LosGuidanceParams {
   /// baselines.md section 1.1 "heading vs. course").
   bool measured_crab = true;
   LosIntegral integral = LosIntegral::kNone;
-  double ilos_gain = 0.0625;         ///< [m/s] ILOS kappa = U/(4 zeta^2), zeta = 1
-  double alos_gain = 1.0;            ///< [rad/(m s)] ALOS gamma_h = U/(4 zeta^2 Delta^2), zeta = 1
-  double alos_bound = 0.349;         ///< [rad] projection bound M on beta_hat (20 deg, as MSS)
+  double ilos_gain = 0.0625;  ///< [m/s] ILOS kappa = U/(4 zeta^2), zeta = 1
+  double alos_gain = 1.0;     ///< [rad/(m s)] ALOS gamma_h = U/(4 zeta^2 Delta^2), zeta = 1
+  double alos_bound = 0.349;  ///< [rad] projection bound M on beta_hat (20 deg, as MSS)
   /// [m/s] vertical integral gain kappa_v (ILOS form in the vertical), used when `integral` is not
   /// kNone.
   double vertical_integral_gain = 0.0625;
-  double min_speed = 0.1;            ///< [m/s] lower bound on U_d (0.4 U)
-  double max_speed = 0.4;            ///< [m/s] upper bound on U_d (1.6 U)
+  double min_speed = 0.1;  ///< [m/s] lower bound on U_d (0.4 U)
+  double max_speed = 0.4;  ///< [m/s] upper bound on U_d (1.6 U)
 };
 
 /// Throws ConfigError (key "controller.<field>") when a parameter is out of range.
@@ -64,17 +64,17 @@ struct LosGuidanceState {
 };
 
 struct LosGuidanceOutput {
-  PathProjection projection;     ///< projection of p_E onto the path
-  double cross_track = 0.0;      ///< [m] e, positive when E is to starboard of the path
-  double along_track_lead = 0.0; ///< [m] s_t, positive when E is ahead of the target
-  double vertical_error = 0.0;   ///< [m] h = z_E - z_t, positive when E is too deep
-  double course_d = 0.0;         ///< [rad] chi_d (unwrapped like the path)
-  double crab = 0.0;             ///< [rad] beta_E, the measured crab of E (0 if not used)
-  double psi_d = 0.0;            ///< [rad] heading command
-  double r_d = 0.0;              ///< [rad/s] heading-rate feed-forward
-  double speed_d = 0.0;          ///< [m/s] U_d, the desired horizontal speed of E
-  double z_dot_d = 0.0;          ///< [m/s] commanded down-rate of E
-  LosGuidanceState state_dot;    ///< time derivatives of the integral states
+  PathProjection projection;      ///< projection of p_E onto the path
+  double cross_track = 0.0;       ///< [m] e, positive when E is to starboard of the path
+  double along_track_lead = 0.0;  ///< [m] s_t, positive when E is ahead of the target
+  double vertical_error = 0.0;    ///< [m] h = z_E - z_t, positive when E is too deep
+  double course_d = 0.0;          ///< [rad] chi_d (unwrapped like the path)
+  double crab = 0.0;              ///< [rad] beta_E, the measured crab of E (0 if not used)
+  double psi_d = 0.0;             ///< [rad] heading command
+  double r_d = 0.0;               ///< [rad/s] heading-rate feed-forward
+  double speed_d = 0.0;           ///< [m/s] U_d, the desired horizontal speed of E
+  double z_dot_d = 0.0;           ///< [m/s] commanded down-rate of E
+  LosGuidanceState state_dot;     ///< time derivatives of the integral states
 };
 
 class LosGuidance {

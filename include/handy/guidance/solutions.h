@@ -37,7 +37,7 @@ struct CompensationPair {
 struct Solution {
   DofMask freed = DofMask::Zero();  ///< freed actuated rotations (the compensating ones)
   std::vector<CompensationPair> pairs;
-  DofMask h_E = DofMask::Zero();    ///< DOFs controlled at E (ControlledAtE)
+  DofMask h_E = DofMask::Zero();           ///< DOFs controlled at E (ControlledAtE)
   Matrix6 H_algorithm1 = Matrix6::Zero();  ///< paper Algorithm 1
   Matrix6 H_exact = Matrix6::Zero();       ///< ExactHandyMatrix
   /// Algorithm 1 gives the same nu_c as the exact H on every input (max abs difference of
@@ -48,9 +48,9 @@ struct Solution {
   bool algorithm1_exact = false;
   /// The cross terms Algorithm 1 leaves, e.g. "0.1 q_c in the surge of E" (empty when exact).
   std::vector<std::string> cross_terms;
-  DofMask task_given_up = DofMask::Zero();  ///< task DOFs not controlled at E
+  DofMask task_given_up = DofMask::Zero();     ///< task DOFs not controlled at E
   DofMask control_given_up = DofMask::Zero();  ///< actuated DOFs no longer controlled (= freed)
-  std::vector<std::string> warnings;   ///< short lever arms (LeverArmWarning)
+  std::vector<std::string> warnings;           ///< short lever arms (LeverArmWarning)
 
   /// "roll" or "yaw+pitch": the name the scenario's controller.solution accepts.
   std::string Name() const;
@@ -62,9 +62,9 @@ struct SolutionSet {
   DofMask h_OB = DofMask::Zero();
   DofMask task = DofMask::Zero();
   Vector3 E = Vector3::Zero();
-  DofMask missing = DofMask::Zero();   ///< task translations not actuated
-  bool no_compensation_needed = false; ///< nothing missing: "fully actuated for this task"
-  std::vector<Solution> solutions;     ///< in the order: fewer task DOFs given up first
+  DofMask missing = DofMask::Zero();    ///< task translations not actuated
+  bool no_compensation_needed = false;  ///< nothing missing: "fully actuated for this task"
+  std::vector<Solution> solutions;      ///< in the order: fewer task DOFs given up first
   /// Why there is no solution (empty when there is one): which DOF, which rule.
   std::vector<std::string> reasons;
   /// Notes on DOFs actuated only in combination (from the actuation analysis).

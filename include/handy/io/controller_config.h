@@ -39,7 +39,7 @@ struct ControllerConfig {
 
   // kind: open_loop (docs/vehicles.md): `forces` (constant) or `steps` (held from each t)
   std::vector<ThrustStep> open_loop_steps;
-  bool open_loop_constant = true;        ///< written back as `forces` (else `steps`)
+  bool open_loop_constant = true;                      ///< written back as `forces` (else `steps`)
   Vector3 open_loop_tracking_point = Vector3::Zero();  ///< [m] only for the logged errors
 };
 

@@ -30,20 +30,20 @@ struct RunOptions {
 };
 
 struct RunResult {
-  std::string scenario;    ///< scenario name
-  std::string controller;  ///< controller kind
-  std::string solution;    ///< the solution run (ResolveSolution: "auto" resolved)
+  std::string scenario;      ///< scenario name
+  std::string controller;    ///< controller kind
+  std::string solution;      ///< the solution run (ResolveSolution: "auto" resolved)
   std::string solution_why;  ///< for solution "auto": what was picked and why; else empty
   SimulationStatus status = SimulationStatus::kRunning;
-  std::string message;     ///< the simulator's message when the run failed, else empty
-  double dt = 0.0;         ///< [s]
+  std::string message;  ///< the simulator's message when the run failed, else empty
+  double dt = 0.0;      ///< [s]
   Vector3 tracking_point = Vector3::Zero();  ///< [m] E (body frame), for x_E, y_E, z_E
   std::vector<std::string> thruster_names;
   std::vector<Sample> samples;  ///< t_0 .. t_N (a failed run: up to the failing step)
   Metrics metrics;              ///< steps and sim_time_s are the simulator's
   double wall_time_s = 0.0;     ///< [s] simulation only
   double steps_per_second = 0.0;
-  std::string resolved_yaml;    ///< ResolvedScenarioYaml of the scenario run
+  std::string resolved_yaml;  ///< ResolvedScenarioYaml of the scenario run
 
   bool finished() const noexcept { return status == SimulationStatus::kFinished; }
 };

@@ -47,8 +47,8 @@ struct InitialConfig {
 
 /// `simulation:`.
 struct SimulationSettings {
-  double dt = 0.01;                 ///< [s]
-  std::optional<double> duration;   ///< [s]; empty: auto, the trajectory's own
+  double dt = 0.01;                ///< [s]
+  std::optional<double> duration;  ///< [s]; empty: auto, the trajectory's own
   /// [s] metrics (peaks, RMS, effort) from this time on; 0: the whole run.
   double metrics_from = 0.0;
 };

@@ -61,10 +61,10 @@ struct SweepMonteCarlo {
 struct Sweep {
   std::string name;
   std::string description;
-  std::string file;  ///< the sweep file as the user gave it
-  std::string base;  ///< the base scenario file, resolved against the sweep file
-  std::vector<std::string> set;            ///< KEY=VALUE of the sweep's `set:`, in file order
-  std::vector<SweepGridAxis> grid;         ///< in file order; the last key varies fastest
+  std::string file;                 ///< the sweep file as the user gave it
+  std::string base;                 ///< the base scenario file, resolved against the sweep file
+  std::vector<std::string> set;     ///< KEY=VALUE of the sweep's `set:`, in file order
+  std::vector<SweepGridAxis> grid;  ///< in file order; the last key varies fastest
   SweepMonteCarlo monte_carlo;
   std::vector<std::string> cli_overrides;  ///< --set of the command line, applied last
 
@@ -76,8 +76,8 @@ struct Sweep {
 /// One run of the sweep: index = point * SamplesPerPoint() + sample.
 struct SweepRun {
   size_t index = 0;
-  size_t point = 0;   ///< grid point (0 without a grid)
-  size_t sample = 0;  ///< Monte Carlo sample within the point
+  size_t point = 0;                 ///< grid point (0 without a grid)
+  size_t sample = 0;                ///< Monte Carlo sample within the point
   std::vector<size_t> grid_choice;  ///< the value index of each grid axis
   std::vector<double> draws;        ///< the Monte Carlo numbers, keys in file order, flattened
   /// KEY=VALUE overrides in the order they apply (the first sets the scenario name).
@@ -121,9 +121,9 @@ struct SweepOptions {
 struct SweepRunOutcome {
   bool simulated = false;  ///< false: the run could not start (message says why)
   SimulationStatus status = SimulationStatus::kRunning;
-  std::string message;  ///< the simulator's message (or the exception) when it failed
-  std::string solution;  ///< the solution run (auto resolved); empty for other controllers
-  Metrics metrics;       ///< up to the failing step for a failed run
+  std::string message;       ///< the simulator's message (or the exception) when it failed
+  std::string solution;      ///< the solution run (auto resolved); empty for other controllers
+  Metrics metrics;           ///< up to the failing step for a failed run
   double wall_time_s = 0.0;  ///< [s] simulation only
   double steps_per_second = 0.0;
 
@@ -150,7 +150,8 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
 struct SweepStat {
   size_t count = 0;
   double mean = 0.0;
-  double stddev = 0.0;  ///< sample standard deviation, sqrt(sum (x - mean)^2 / (n - 1)); 0 for n = 1
+  double stddev =
+      0.0;  ///< sample standard deviation, sqrt(sum (x - mean)^2 / (n - 1)); 0 for n = 1
   double min = 0.0, max = 0.0;
 };
 

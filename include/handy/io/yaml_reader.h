@@ -149,8 +149,7 @@ class YamlReader {
   /// An error about a key of this map (empty key: the map itself).
   InputError Error(const std::string& key, const std::string& message) const;
   /// "expected <what>, got <DescribeNode(got)>".
-  InputError Expected(const std::string& key, const std::string& what,
-                      const YAML::Node& got) const;
+  InputError Expected(const std::string& key, const std::string& what, const YAML::Node& got) const;
   /// An error at any dotted path of this tree (relative to the document), e.g. a key that
   /// the core reported through ConfigError.
   static InputError ErrorAtPath(const YamlSource& source, const std::string& path,

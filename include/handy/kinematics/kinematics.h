@@ -44,7 +44,8 @@ struct EulerTrig {
 /// cos d from their Taylor series: an RK4 stage moves the angles by d = h k (a few mrad), so
 /// this replaces three sincos calls per stage. Beyond |d| = 0.05 rad it computes directly.
 /// Truncation error below 6e-18 (the first omitted terms, d^9/9! and d^10/10!, at d = 0.05).
-inline EulerTrig ShiftedEulerTrig(const EulerTrig& c, const Vector3& eta2, const Vector3& d) noexcept {
+inline EulerTrig ShiftedEulerTrig(const EulerTrig& c, const Vector3& eta2,
+                                  const Vector3& d) noexcept {
   if (!(std::abs(d.x()) <= 0.05 && std::abs(d.y()) <= 0.05 && std::abs(d.z()) <= 0.05)) {
     return EulerTrig(Vector3(eta2 + d));  // large steps, and NaN
   }
@@ -92,7 +93,7 @@ inline Matrix3 EulerRateMatrix(const EulerTrig& c) noexcept {
 /// J2⁻¹, body rates from Euler-angle rates (Fossen 2021, eq. 2.41).
 inline Matrix3 EulerRateMatrixInverse(const EulerTrig& c) noexcept {
   Matrix3 Ti;
-  Ti << 1.0, 0.0, -c.sth,          //
+  Ti << 1.0, 0.0, -c.sth,           //
       0.0, c.cphi, c.cth * c.sphi,  //
       0.0, -c.sphi, c.cth * c.cphi;
   return Ti;
@@ -102,7 +103,7 @@ inline Matrix3 EulerRateMatrixInverse(const EulerTrig& c) noexcept {
 inline Matrix3 EulerRateMatrixInverseDot(const EulerTrig& c, double phi_dot,
                                          double theta_dot) noexcept {
   Matrix3 D;
-  D << 0.0, 0.0, -c.cth * theta_dot,  //
+  D << 0.0, 0.0, -c.cth * theta_dot,                                                   //
       0.0, -c.sphi * phi_dot, -c.sth * theta_dot * c.sphi + c.cth * c.cphi * phi_dot,  //
       0.0, -c.cphi * phi_dot, -c.sth * theta_dot * c.cphi - c.cth * c.sphi * phi_dot;
   return D;
@@ -184,21 +185,24 @@ inline Matrix6 TrackingTransformInverse(const Vector3& E) noexcept {
 }
 
 /// Pose of the tracking point E in NED: eta_E = [p + J1 E; eta2] (E shares the body attitude).
-inline Vector6 TrackingPointPose(const Vector6& eta, const EulerTrig& c, const Vector3& E) noexcept {
+inline Vector6 TrackingPointPose(const Vector6& eta, const EulerTrig& c,
+                                 const Vector3& E) noexcept {
   Vector6 eta_E = eta;
   eta_E.head<3>() += RotationBodyToNed(c) * E;
   return eta_E;
 }
 
 /// Velocity of E in NED: eta_E_dot = J(eta) T nu (paper eqs. 1 and 3).
-inline Vector6 TrackingPointVelocity(const EulerTrig& c, const Vector3& E, const Vector6& nu) noexcept {
+inline Vector6 TrackingPointVelocity(const EulerTrig& c, const Vector3& E,
+                                     const Vector6& nu) noexcept {
   Vector6 nu_E = nu;
   nu_E.head<3>() += nu.tail<3>().cross(E);  // S(E) nu2 = nu2 x E
   return EtaDot(c, nu_E);
 }
 
 /// Body-origin pose that puts E at position p_E with attitude eta2.
-inline Vector6 BodyPoseFromTrackingPoint(const Vector3& p_E, const Vector3& eta2, const Vector3& E) noexcept {
+inline Vector6 BodyPoseFromTrackingPoint(const Vector3& p_E, const Vector3& eta2,
+                                         const Vector3& E) noexcept {
   Vector6 eta;
   eta.tail<3>() = eta2;
   eta.head<3>() = p_E - RotationBodyToNed(EulerTrig(eta2)) * E;

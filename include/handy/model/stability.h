@@ -23,18 +23,18 @@ namespace handy {
 /// direction fixed in the earth frame while the body rotates. k > 0: a small deflection is
 /// pushed back; k < 0: it grows (statically unstable); k = 0: neutral.
 struct RotationStiffness {
-  int dof = 3;                  ///< 3 roll, 4 pitch, 5 yaw
-  double at_rest = 0.0;         ///< [N m/rad] k(0): restoring only
-  double at_speed = 0.0;        ///< [N m/rad] k(U)
+  int dof = 3;                    ///< 3 roll, 4 pitch, 5 yaw
+  double at_rest = 0.0;           ///< [N m/rad] k(0): restoring only
+  double at_speed = 0.0;          ///< [N m/rad] k(U)
   double munk_coefficient = 0.0;  ///< [N m s^2/(rad m^2)] c in k(U) = k(0) - c U^2
   /// [m/s] speed at which k crosses 0: sqrt(k(0)/c) when k(0) > 0 and c > 0; 0 when already
   /// not stable at rest; +inf when the Munk term never destabilises.
   double critical_speed = 0.0;
-  bool stable = true;           ///< k(U) > tolerance
+  bool stable = true;  ///< k(U) > tolerance
 };
 
 struct StabilityReport {
-  double speed = 0.0;  ///< [m/s]
+  double speed = 0.0;                          ///< [m/s]
   std::array<RotationStiffness, 3> rotations;  ///< roll, pitch, yaw
   /// One line per unactuated rotation that is not statically stable at this speed.
   std::vector<std::string> warnings;

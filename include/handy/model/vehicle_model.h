@@ -17,15 +17,15 @@ namespace handy {
 
 struct VehicleParams {
   std::string name = "vehicle";
-  double mass = 0.0;                       ///< [kg]
-  Vector3 r_G = Vector3::Zero();           ///< [m] centre of gravity in the body frame
-  Vector3 r_B = Vector3::Zero();           ///< [m] centre of buoyancy in the body frame
-  Matrix3 inertia_G = Matrix3::Zero();     ///< [kg m^2] rigid-body inertia about the CG
-  Vector6 added_mass = Vector6::Zero();    ///< Fossen's X_udot..N_rdot (usually <= 0); M_A = -diag
+  double mass = 0.0;                     ///< [kg]
+  Vector3 r_G = Vector3::Zero();         ///< [m] centre of gravity in the body frame
+  Vector3 r_B = Vector3::Zero();         ///< [m] centre of buoyancy in the body frame
+  Matrix3 inertia_G = Matrix3::Zero();   ///< [kg m^2] rigid-body inertia about the CG
+  Vector6 added_mass = Vector6::Zero();  ///< Fossen's X_udot..N_rdot (usually <= 0); M_A = -diag
   Vector6 linear_damping = Vector6::Zero();     ///< X_u..N_r (<= 0): D_l nu = -diag(.) nu
   Vector6 quadratic_damping = Vector6::Zero();  ///< X_uu..N_rr (<= 0): -diag(.) nu|nu|
-  double weight = 0.0;                     ///< [N] W = m g
-  double buoyancy = 0.0;                   ///< [N] B = rho V g
+  double weight = 0.0;                          ///< [N] W = m g
+  double buoyancy = 0.0;                        ///< [N] B = rho V g
   /// Keep the added-mass Coriolis moment v x (M_A v) (the Munk moment). MSS zeroes it for its
   /// torpedo models; handy keeps it by default (implementation-notes section 3).
   bool munk_moment = true;
@@ -88,18 +88,20 @@ class VehicleModel {
   }
   /// g(eta), restoring forces and moments of weight and buoyancy (Fossen 2021, eq. 4.6).
   Vector6 Restoring(const EulerTrig& c) const noexcept {
-    const double n = net_weight_;           // W - B [N]
+    const double n = net_weight_;          // W - B [N]
     const Vector3& m = restoring_moment_;  // W r_G - B r_B [N m]
     Vector6 g;
-    g << n * c.sth,                                       //
-        -n * c.cth * c.sphi,                              //
-        -n * c.cth * c.cphi,                              //
+    g << n * c.sth,                                        //
+        -n * c.cth * c.sphi,                               //
+        -n * c.cth * c.cphi,                               //
         -m.y() * c.cth * c.cphi + m.z() * c.cth * c.sphi,  //
         m.z() * c.sth + m.x() * c.cth * c.cphi,            //
         -m.x() * c.cth * c.sphi - m.y() * c.sth;
     return g;
   }
-  Vector6 Restoring(const Vector6& eta) const noexcept { return Restoring(EulerTrig(eta.tail<3>())); }
+  Vector6 Restoring(const Vector6& eta) const noexcept {
+    return Restoring(EulerTrig(eta.tail<3>()));
+  }
 
   /// nu_dot from paper eq. (7) with the current v_c (NED, constant, irrotational):
   /// M_RB nu_dot + C_RB(nu) nu + M_A nu_r_dot + C_A(nu_r) nu_r + D(nu_r) nu_r + g = tau,
@@ -125,8 +127,8 @@ class VehicleModel {
   Matrix6 M_RB_ = Matrix6::Zero(), M_A_ = Matrix6::Zero(), M_ = Matrix6::Zero(),
           M_inv_ = Matrix6::Zero();
   ConfigMatrix B_;
-  double net_weight_ = 0.0;                       // W - B, for g(eta)
-  Vector3 restoring_moment_ = Vector3::Zero();    // W r_G - B r_B, for g(eta)
+  double net_weight_ = 0.0;                     // W - B, for g(eta)
+  Vector3 restoring_moment_ = Vector3::Zero();  // W r_G - B r_B, for g(eta)
 };
 
 }  // namespace handy

@@ -10,17 +10,17 @@ namespace handy {
 /// Errors are those of the tracking point E, e = eta_d - eta_E (angles wrapped with ssa);
 /// attitudes are wrapped with ssa too, so a full roll-over shows as 180 deg, not 360.
 struct Metrics {
-  long steps = 0;            ///< samples.size() - 1 (samples at t_0 .. t_N)
-  double sim_time_s = 0.0;   ///< [s] t of the last sample
+  long steps = 0;           ///< samples.size() - 1 (samples at t_0 .. t_N)
+  double sim_time_s = 0.0;  ///< [s] t of the last sample
   double max_abs_e_x_m = 0.0, max_abs_e_y_m = 0.0, max_abs_e_z_m = 0.0;  ///< [m]
   double rms_e_x_m = 0.0, rms_e_y_m = 0.0, rms_e_z_m = 0.0;              ///< [m] over all samples
-  double max_abs_e_psi_deg = 0.0;   ///< [deg] peak yaw error
-  double max_abs_phi_deg = 0.0;     ///< [deg] peak roll
-  double max_abs_theta_deg = 0.0;   ///< [deg] peak pitch
+  double max_abs_e_psi_deg = 0.0;                                        ///< [deg] peak yaw error
+  double max_abs_phi_deg = 0.0;                                          ///< [deg] peak roll
+  double max_abs_theta_deg = 0.0;                                        ///< [deg] peak pitch
   double max_thruster_force_N = 0.0;  ///< [N] peak |u_k| over the applied controls
   double thrust_effort_N2s = 0.0;     ///< [N^2 s] sum over steps of dt * sum_k u_k^2
   double final_e_x_m = 0.0, final_e_y_m = 0.0, final_e_z_m = 0.0;  ///< [m] at the last sample
-  double final_e_psi_deg = 0.0;                                   ///< [deg]
+  double final_e_psi_deg = 0.0;                                    ///< [deg]
   double from_s = 0.0;  ///< [s] peaks, RMS and effort count the samples with t >= from_s
 };
 

@@ -17,17 +17,17 @@
 namespace handy {
 
 struct SimulationConfig {
-  double dt = 0.01;        ///< [s]
-  double duration = 0.0;   ///< [s] <= 0: the trajectory's own duration
+  double dt = 0.01;                       ///< [s]
+  double duration = 0.0;                  ///< [s] <= 0: the trajectory's own duration
   Vector3 current_ned = Vector3::Zero();  ///< [m/s] constant current (NED)
   Vector6 eta0 = Vector6::Zero();         ///< initial pose of the body origin
   Vector6 nu0 = Vector6::Zero();          ///< initial body velocity
   /// [m] E, the point whose errors are logged; unset: the controller's tracking_point().
   std::optional<Vector3> tracking_point;
   /// Stop when |position| or |velocity| exceeds these (a diverging state).
-  double max_position = 1e4;   ///< [m]
-  double max_velocity = 1e3;   ///< [m/s or rad/s]
-  double max_pitch = 1.5533;   ///< [rad] 89 deg: J2 singular at ±90 deg
+  double max_position = 1e4;  ///< [m]
+  double max_velocity = 1e3;  ///< [m/s or rad/s]
+  double max_pitch = 1.5533;  ///< [rad] 89 deg: J2 singular at ±90 deg
 };
 
 enum class SimulationStatus { kRunning, kFinished, kNonFinite, kSingularAttitude, kDiverged };

@@ -39,9 +39,9 @@ class Trajectory {
 struct PathSegment {
   Vector2 start = Vector2::Zero();
   double heading = 0.0;
-  double curvature = 0.0;  ///< [1/m]
-  double length = 0.0;     ///< [m]
-  double s_begin = 0.0;    ///< [m] arc length at the segment's start
+  double curvature = 0.0;                       ///< [1/m]
+  double length = 0.0;                          ///< [m]
+  double s_begin = 0.0;                         ///< [m] arc length at the segment's start
   double cos_heading = 1.0, sin_heading = 0.0;  ///< of `heading`; Path's constructor fills them
 };
 
@@ -57,15 +57,15 @@ struct PathPoint {
 /// The closest point of a path to a horizontal position, with the path-tangential errors of
 /// that position (baselines.md sections 0 and 1.1; MSS crosstrack.m).
 struct PathProjection {
-  int segment = 0;               ///< index of the segment projected onto
-  double station = 0.0;          ///< [m] arc length of the projected point p_p
+  int segment = 0;                  ///< index of the segment projected onto
+  double station = 0.0;             ///< [m] arc length of the projected point p_p
   Vector2 point = Vector2::Zero();  ///< [m] p_p (north, east)
-  double heading = 0.0;          ///< [rad] tangent heading chi_p at p_p (unwrapped, as the path)
-  double curvature = 0.0;        ///< [1/m] curvature at p_p (> 0 turns to starboard)
+  double heading = 0.0;             ///< [rad] tangent heading chi_p at p_p (unwrapped, as the path)
+  double curvature = 0.0;           ///< [1/m] curvature at p_p (> 0 turns to starboard)
   /// [m] along-track error (p - p_p)·t; zero in a segment's interior, non-zero only where the
   /// projection is clamped at the path's start (or at the end of a final arc).
   double along_track = 0.0;
-  double cross_track = 0.0;      ///< [m] cross-track error (p - p_p)·n, positive to starboard
+  double cross_track = 0.0;  ///< [m] cross-track error (p - p_p)·n, positive to starboard
 };
 
 class Path {
@@ -88,7 +88,8 @@ class Path {
   /// projection may run past the segment's end (a final straight line extends straight on, as
   /// At() does). Lines: orthogonal projection; arcs: p_p = c + R (p - c)/|p - c| (baselines.md
   /// section 1.1), at the centre itself the arc's midpoint.
-  PathProjection ProjectOntoSegment(int index, const Vector2& p, bool open_end = false) const noexcept;
+  PathProjection ProjectOntoSegment(int index, const Vector2& p,
+                                    bool open_end = false) const noexcept;
   /// Closest-point projection of p onto the segment containing `station_hint` and its two
   /// neighbours, the nearest of the three. The hint (e.g. the target's station) keeps the
   /// projection on the right part of the path where distant parts come close (the rails of a
@@ -129,14 +130,14 @@ class PathTrajectory final : public Trajectory {
 /// Seabed scanning (paper section 2.1, Fig. 4; implementation-notes section 4).
 struct SeabedScanParams {
   int rails = 3;
-  double rail_length = 10.0;  ///< [m]
-  double turn_radius = 1.5;   ///< [m] rail spacing is twice this
-  double speed = 0.25;        ///< [m/s]
-  double depth = 2.0;         ///< [m]
+  double rail_length = 10.0;        ///< [m]
+  double turn_radius = 1.5;         ///< [m] rail spacing is twice this
+  double speed = 0.25;              ///< [m/s]
+  double depth = 2.0;               ///< [m]
   Vector2 start = Vector2::Zero();  ///< [m] north, east of the first point
-  double heading = 0.0;       ///< [rad] direction of the first rail
+  double heading = 0.0;             ///< [rad] direction of the first rail
   bool first_turn_starboard = true;
-  double ramp_time = 0.0;     ///< [s]
+  double ramp_time = 0.0;  ///< [s]
 };
 std::unique_ptr<PathTrajectory> MakeSeabedScan(const SeabedScanParams& p);
 
