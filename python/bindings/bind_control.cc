@@ -1,7 +1,7 @@
 // handy.HandyController, handy.Reference, handy.seabed_scan / straight_line and
 // handy.plant_rk4_step: single steps of the paper's controller and of the plant, for a loop
 // written in Python (the loop Simulator::Step runs: reference at t_k, control held over the
-// step, RK4 plant; implementation-notes section 4).
+// step, RK4 plant; docs/conventions.md section 4).
 //   controller: tau_c = M (nu_c_dot + K (nu_c - nu)) + C(nu) nu + D(nu) nu + g(eta)   (eq. 12)
 //               u = B⁺ tau_c (eq. 11), nu_c = H T⁻¹ diag(h_E) nu~_E (eq. 21) under the PI
 //               kinematic outer loop at E (eqs. 14-15)

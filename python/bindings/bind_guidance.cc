@@ -53,7 +53,7 @@ void BindGuidance(py::module_& m) {
       },
       py::arg("h_OB"), py::arg("h_E"), py::arg("E"),
       "H from the exact solution of the task rows of T on the actuated DOFs\n"
-      "(implementation-notes section 2). Raises ValueError when that system is singular.");
+      "(docs/conventions.md section 2). Raises ValueError when that system is singular.");
   m.def(
       "check_design_rules",
       [](const DofMask& h_OB, const DofMask& h_E, const Vector3& E) {

@@ -1,5 +1,5 @@
 // handy.kinematic_matrix & co.: the kinematics of paper section 2.2 (NED, ZYX Euler angles,
-// implementation-notes section 1).
+// docs/conventions.md section 1).
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 

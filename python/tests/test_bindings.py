@@ -65,7 +65,7 @@ def test_every_form_of_H_returns_eq22(E):
 
 @pytest.mark.parametrize("h_E", [H_E_P, H_E_R])
 def test_H_makes_E_move_as_asked_with_only_actuated_dofs(h_E):
-    # implementation-notes section 2: nu_c = H T^-1 diag(h_E) nu~_E gives T nu_c = nu~_E on the
+    # docs/conventions.md section 2: nu_c = H T^-1 diag(h_E) nu~_E gives T nu_c = nu~_E on the
     # DOFs controlled at E and nu_c = 0 on the DOFs the thrusters cannot command.
     E = np.array([0.2, 0.0, 0.2])
     H = handy.handy_matrix(H_OB, h_E, E)
@@ -159,7 +159,7 @@ def test_vehicle_model_satisfies_eq7_and_eq10():
     np.testing.assert_allclose(v.M, v.M_RB + v.M_A, atol=1e-14)
     np.testing.assert_allclose(v.M, v.M.T, atol=1e-14)
     assert v.M_RB[0, 0] == pytest.approx(18.7)
-    R = 0.2  # eq. (10), R the hull radius of Table 1's RSM (implementation-notes section 3)
+    R = 0.2  # eq. (10), R the hull radius of Table 1's RSM (docs/conventions.md section 3)
     B = np.array([[1, 1, 0, 0], [0, 0, 0, 0], [0, 0, 1, 1],
                   [0, 0, -R, R], [0, 0, 0, 0], [R, -R, 0, 0]])
     np.testing.assert_allclose(v.B, B, atol=1e-15)

@@ -31,7 +31,7 @@ E = np.array([0.2, 0.0, 0.2])            # Table 1
 H_OB = np.array([1, 0, 1, 1, 0, 1.0])    # eq. (23), RSM
 H_E_P = np.array([1, 1, 1, 0, 0, 1.0])   # roll compensates sway, yaw controlled
 H_E_R = np.array([1, 1, 1, 1, 0, 0.0])   # yaw compensates sway, roll controlled
-U = 0.25                                 # [m/s] path speed (implementation-notes section 4)
+U = 0.25                                 # [m/s] path speed (docs/conventions.md section 4)
 DT = 0.01
 
 

@@ -30,7 +30,7 @@ Matrix6 HandyMatrixAlgorithm1(const DofMask& h_OB, const DofMask& h_E, const Vec
   for (int k = 0; k < 3; ++k) {
     if (E(k) != 0.0) eps(k) = 1.0 / E(k);
   }
-  const Matrix3 Sigma = Skew(eps);  // eq. (24) as shown (implementation-notes section 1)
+  const Matrix3 Sigma = Skew(eps);  // eq. (24) as shown (docs/conventions.md section 1)
   for (int i = 3; i < 6; ++i) {     // rotations (1-based 4..6)
     if (On(h_OB, i) && !On(h_E, i)) {
       for (int j = 0; j < 3; ++j) {

@@ -41,7 +41,7 @@ Matrix3 ReadInertia(YamlReader& r, double m) {
   } else {
     const std::string shape = r.Choice("shape", "", {"cylinder", "box", "ellipsoid"});
     if (shape == "cylinder") {
-      // Solid cylinder along x (implementation-notes section 3).
+      // Solid cylinder along x (docs/conventions.md section 3).
       const double L = r.Number("length", {Sign::kPositive, "m"});
       const double rad = r.Number("radius", {Sign::kPositive, "m"});
       I = Vector3(m * rad * rad / 2.0, m * (3 * rad * rad + L * L) / 12.0,

@@ -47,7 +47,7 @@ void ExpectSameParams(const VehicleParams& a, const VehicleParams& b, bool exact
 TEST(VehicleFile, RsmFileIsTheFixtureRsm) {
   const VehicleSpec v = LoadVehicleFile(kRsm);
   ExpectSameParams(v.params, handy::testing::RsmParams(), false);
-  EXPECT_NEAR(v.params.buoyancy, 189.54, 0.005);  // implementation-notes section 3
+  EXPECT_NEAR(v.params.buoyancy, 189.54, 0.005);  // docs/conventions.md section 3
   EXPECT_NEAR(v.params.weight, 183.45, 0.005);
   EXPECT_EQ(v.file, kRsm);
   EXPECT_FALSE(v.source.empty());

@@ -1,4 +1,4 @@
-// Closed-loop helpers for the core tests: the paper task (implementation-notes section 4) run
+// Closed-loop helpers for the core tests: the paper task (docs/conventions.md section 4) run
 // through the core directly (no file loader), and peak values over a recorded log.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Test fixtures: the RSM vehicle built in code (paper Table 1 and implementation-notes
+// Test fixtures: the RSM vehicle built in code (paper Table 1 and docs/conventions.md
 // section 3), so that the core tests do not depend on the file loader. The loader's own test
 // checks that vehicles/rsm.yaml gives exactly these parameters.
 #pragma once
@@ -18,7 +18,7 @@ inline VehicleParams RsmParams() {
   p.name = "RSM";
   p.mass = 18.7;                            // Table 1
   p.r_G = Vector3(0.0, 0.0, 0.0125);        // Table 1
-  const double m = 18.7, r = 0.1, L = 0.6;  // hull cylinder (notes section 3)
+  const double m = 18.7, r = 0.1, L = 0.6;  // hull cylinder (docs/conventions.md section 3)
   p.inertia_G =
       Vector3(m * r * r / 2.0, m * (3 * r * r + L * L) / 12.0, m * (3 * r * r + L * L) / 12.0)
           .asDiagonal();

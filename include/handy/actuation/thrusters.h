@@ -22,7 +22,7 @@ struct Thruster {
   }
 };
 
-/// Column k of B is [d_k; r_k x d_k] (implementation-notes section 3); RSM gives eq. (10).
+/// Column k of B is [d_k; r_k x d_k] (docs/conventions.md section 3); RSM gives eq. (10).
 ConfigMatrix ConfigurationMatrix(const std::vector<Thruster>& thrusters);
 
 /// Moore-Penrose pseudo-inverse B⁺ (paper eq. 11); allocation-free.

@@ -9,7 +9,7 @@ namespace handy {
 inline constexpr double kPi = std::numbers::pi;
 
 /// Smallest signed angle, ssa(a) = mod(a + pi, 2 pi) - pi, in [-pi, pi)
-/// (Fossen 2021, MSS ssa.m; implementation-notes section 1).
+/// (Fossen 2021, MSS ssa.m; docs/conventions.md section 1).
 inline double Ssa(double a) noexcept {
   if (a >= -kPi && a < kPi) return a;  // the common case, without fmod
   double r = std::fmod(a + kPi, 2.0 * kPi);

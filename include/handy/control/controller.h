@@ -2,7 +2,7 @@
 //
 // The simulator samples the state at t_k, calls Step once, holds the thruster forces over the
 // step (zero-order hold), and integrates the plant. Step computes with the controller's state
-// at t_k and then advances that state to t_k + dt by forward Euler (implementation-notes
+// at t_k and then advances that state to t_k + dt by forward Euler (docs/conventions.md
 // section 4). Step is noexcept and allocation-free.
 #pragma once
 

@@ -13,14 +13,14 @@
 namespace handy {
 
 /// Algorithm 1 exactly as printed, 0-based: H = diag(h_OB); Sigma = skew(eps) with
-/// eps_k = 1/e_k for e_k != 0, else 0 (the matrix eq. 24 shows, implementation-notes section 1);
+/// eps_k = 1/e_k for e_k != 0, else 0 (the matrix eq. 24 shows, docs/conventions.md section 1);
 /// for every actuated rotation i not controlled at E and every translation j controlled at E
 /// but not actuated, j != i-3: H(i, j) = Sigma(i-3, j). No rule is checked here.
 Matrix6 HandyMatrixAlgorithm1(const DofMask& h_OB, const DofMask& h_E, const Vector3& E) noexcept;
 
 /// Checks the design rules of section 4.3 for a compensation (h_OB, h_E, E); throws
 /// ConfigError whose message names the rule broken:
-///  - rule 1: E differs from O_B, and (full form, implementation-notes section 2) a rotation about
+///  - rule 1: E differs from O_B, and (full form, docs/conventions.md section 2) a rotation about
 ///    axis a produces translation j at E only through the lever arm e_k along the third axis k,
 ///    so e_k != 0 is required;
 ///  - rule 2: only linear velocities are compensated, and only by angular velocities: a rotation
@@ -33,7 +33,7 @@ void CheckDesignRules(const DofMask& h_OB, const DofMask& h_E, const Vector3& E)
 Matrix6 HandyMatrix(const DofMask& h_OB, const DofMask& h_E, const Vector3& E);
 
 /// H from the exact solution of [T]_(controlled at E, actuated) nu_c,act = nu~_E,controlled
-/// (implementation-notes section 2), written in Algorithm 1's form so that
+/// (docs/conventions.md section 2), written in Algorithm 1's form so that
 /// H T⁻¹ diag(h_E) gives that solution; rotational columns that diag(h_E) zeroes are set to
 /// h_OB(k) e_k, which makes it equal Algorithm 1's H for one compensation with e_y = 0.
 /// Throws ConfigError when the restricted system is not square or singular.
@@ -41,7 +41,7 @@ Matrix6 ExactHandyMatrix(const DofMask& h_OB, const DofMask& h_E, const Vector3&
 
 /// h_E for a task: every DOF of the task or actuated at O_B, except the freed rotations
 /// ("a solution frees exactly one actuated rotation per missing translation; every other
-/// actuated DOF stays controlled", implementation-notes section 4).
+/// actuated DOF stays controlled", docs/conventions.md section 4).
 DofMask ControlledAtE(const DofMask& task, const DofMask& h_OB, const DofMask& freed_rotations);
 
 /// Parses "surge,sway,heave,yaw" (or "roll", "yaw+pitch", ...) into a mask; throws ConfigError.

@@ -3,7 +3,7 @@
 //   nu~_E   = J(eta)⁻¹ xi                                                            (14b)
 //   nu_c    = H T⁻¹ diag(h_E) nu~_E                                                  (21)
 //   nu_c_dot= H T⁻¹ diag(h_E) (d(J⁻¹)/dt xi + J⁻¹ xi_dot), exact time derivative
-// Masking by h_E (implementation-notes section 2): the components of e, chi and xi with
+// Masking by h_E (docs/conventions.md section 2): the components of e, chi and xi with
 // h_E = 0 are zero in the earth frame, and those of nu~_E in the body frame; with the mask,
 // H T⁻¹ diag(h_E) nu~_E equals eqs. (19)-(20). Angle errors are wrapped with ssa.
 #pragma once

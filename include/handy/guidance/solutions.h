@@ -2,12 +2,12 @@
 // "the method ... can offer several solutions for one problem"; issue 4).
 //
 // A translation required at E but not actuated at O_B is "missing". A solution frees exactly
-// one actuated rotation per missing translation (implementation-notes section 4) and assigns
+// one actuated rotation per missing translation (docs/conventions.md section 4) and assigns
 // them one to one, under the rules of section 4.3:
 //  - rule 2: only translations are compensated, only by actuated rotations; a rotation the
 //    task requires must be actuated;
 //  - rule 3: not by the rotation about the same axis;
-//  - rule 1 in full (implementation-notes section 2): rotation a produces translation j at E
+//  - rule 1 in full (docs/conventions.md section 2): rotation a produces translation j at E
 //    only through the lever arm e_k along the third axis k, so e_k != 0; jointly, the freed
 //    rotations must produce the missing translations independently: [S(E)]_(missing, freed)
 //    must be invertible. (Three compensations at once never pass: omega x E is perpendicular

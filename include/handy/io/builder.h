@@ -1,5 +1,5 @@
 // From a Scenario to the objects the simulator runs: vehicle model, controller, trajectory
-// and SimulationConfig (implementation-notes section 4 for the start).
+// and SimulationConfig (docs/conventions.md section 4 for the start).
 #pragma once
 
 #include <memory>

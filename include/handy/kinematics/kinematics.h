@@ -1,7 +1,7 @@
 // Kinematics of paper section 2.2: J(eta) of eq. (1)-(2), its inverse and time derivatives,
 // the tracking-point transform T of eq. (4)-(6) and the pose and velocity of the tracking point E.
 //
-// Conventions (implementation-notes section 1): NED earth frame, body x forward / y starboard /
+// Conventions (docs/conventions.md section 1): NED earth frame, body x forward / y starboard /
 // z down, ZYX Euler angles. J1 = Rz(psi) Ry(theta) Rx(phi) maps body to NED (Fossen 2021,
 // eq. 2.18); eq. (2b) prints the product in the opposite order, which does not match (2c).
 // skew(a) b = a x b. The paper's S(lambda) of eq. (5) is -skew(lambda), so S(E) nu2 = nu2 x E.
@@ -151,7 +151,7 @@ inline Matrix6 KinematicMatrixDot(const EulerTrig& c, const Vector6& nu) noexcep
   return Jd;
 }
 
-/// d(J⁻¹)/dt along the motion nu; equals -J⁻¹ J_dot J⁻¹ (implementation-notes section 2).
+/// d(J⁻¹)/dt along the motion nu; equals -J⁻¹ J_dot J⁻¹ (docs/conventions.md section 2).
 inline Matrix6 KinematicMatrixInverseDot(const EulerTrig& c, const Vector6& nu) noexcept {
   const Vector3 w = nu.tail<3>();
   const Vector3 eta2_dot = EulerRateMatrix(c) * w;

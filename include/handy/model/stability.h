@@ -1,11 +1,11 @@
 // Static checks a user needs before simulating a vehicle (issue 4, `handy check`):
 //  - the static stiffness of each rotation at a forward speed U: the restoring moment of
 //    weight and buoyancy g(eta) against the added-mass Munk moment of C_A(nu) nu
-//    (implementation-notes section 3). For pitch with diagonal added mass this is
+//    (docs/conventions.md section 3). For pitch with diagonal added mass this is
 //      k_pitch(U) = (z_G W - z_B B) - (X_udot - Z_wdot) U^2,
 //    unstable when (X_udot - Z_wdot) U^2 > z_G W - z_B B (RSM: above about 0.37 m/s);
 //  - the lever arm of a compensation: rotation a makes translation j at E only through the
-//    coordinate e_k of E along the third axis (rule 1 in full, implementation-notes section 2);
+//    coordinate e_k of E along the third axis (rule 1 in full, docs/conventions.md section 2);
 //    a short lever means a large rotation rate 1/e_k per unit of translation speed.
 #pragma once
 

@@ -27,7 +27,7 @@ struct VehicleParams {
   double weight = 0.0;                          ///< [N] W = m g
   double buoyancy = 0.0;                        ///< [N] B = rho V g
   /// Keep the added-mass Coriolis moment v x (M_A v) (the Munk moment). MSS zeroes it for its
-  /// torpedo models; handy keeps it by default (implementation-notes section 3).
+  /// torpedo models; handy keeps it by default (docs/conventions.md section 3).
   bool munk_moment = true;
   std::vector<Thruster> thrusters;
 };

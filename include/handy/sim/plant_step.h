@@ -1,5 +1,5 @@
 // One RK4 step of the plant x = [eta; nu] with the wrench held over the step (zero-order hold,
-// implementation-notes section 4): the step the Simulator takes, usable on its own by a user's
+// docs/conventions.md section 4): the step the Simulator takes, usable on its own by a user's
 // real-time loop or a hardware-in-the-loop plant. noexcept, no allocation.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Fixed-step closed-loop simulation (implementation-notes section 4): at t_k the controller is
+// Fixed-step closed-loop simulation (docs/conventions.md section 4): at t_k the controller is
 // evaluated on the sampled state and held over the step (zero-order hold); the plant advances
 // by RK4; the controller's integral state by forward Euler. Numerical trouble (a non-finite
 // value, the Euler-angle singularity, a diverging state) stops the run with a status and a

@@ -4,7 +4,7 @@
 // arcs at a constant depth, with yaw tangent to the path and unwrapped (continuous), roll and
 // pitch references zero. The seabed-scanning task of paper section 2.1 (rails joined by
 // semicircular turns) and a straight line are built from it. At a rail/turn junction the
-// yaw-rate reference jumps (its derivative, an impulse, is dropped: implementation-notes
+// yaw-rate reference jumps (its derivative, an impulse, is dropped: docs/conventions.md
 // section 4). After the end, a constant-speed reference carries on straight along the final
 // tangent; one with stop ramps holds the final pose.
 #pragma once
@@ -127,7 +127,7 @@ class PathTrajectory final : public Trajectory {
   double duration_;
 };
 
-/// Seabed scanning (paper section 2.1, Fig. 4; implementation-notes section 4).
+/// Seabed scanning (paper section 2.1, Fig. 4; docs/conventions.md section 4).
 struct SeabedScanParams {
   int rails = 3;
   double rail_length = 10.0;        ///< [m]

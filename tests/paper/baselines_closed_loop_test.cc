@@ -1,5 +1,5 @@
 // Closed-loop claims of paper section 5.2 for the baselines on the project's task
-// (implementation-notes section 4), measured against the Handy controller H_r run here:
+// (docs/conventions.md section 4), measured against the Handy controller H_r run here:
 // E within 10 cm of the reference in x, y, z over the whole task; peak thrust at most H_r's;
 // yaw deflection in the turns within a factor 3 of H_r's. Under a constant current of 0.05 m/s
 // at 45 deg to the rails, with integral action on, the error of E falls below 1 cm over the last
@@ -9,10 +9,10 @@
 #include <cmath>
 #include <memory>
 
-#include "baselines/paper_task.h"
 #include "handy/control/handy_controller.h"
 #include "handy/control/los_controller.h"
 #include "handy/control/sliding_mode_controller.h"
+#include "testing/paper_task.h"
 
 namespace handy {
 namespace {

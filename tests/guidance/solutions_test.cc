@@ -12,7 +12,7 @@
 #include "handy/guidance/handy_matrix.h"
 #include "handy/kinematics/kinematics.h"
 #include "testing/fixtures.h"
-#include "vehicles/shipped_vehicles.h"
+#include "testing/shipped_vehicles.h"
 
 namespace handy {
 namespace {
@@ -33,7 +33,7 @@ DofMask ActuatedOf(const std::string& file) {
   return ActuatedDofs(ConfigurationMatrix(LoadShipped(file).thrusters));
 }
 
-// The property H must have (implementation-notes section 2): with
+// The property H must have (docs/conventions.md section 2): with
 // nu_c = H T⁻¹ diag(h_E) nu~_E, nu_c vanishes on every non-actuated DOF and T nu_c equals
 // nu~_E on every DOF controlled at E. Returns the largest violation over `samples` inputs.
 double PropertyViolation(const Matrix6& H, const DofMask& h_OB, const DofMask& h_E,

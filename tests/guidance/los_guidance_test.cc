@@ -6,11 +6,11 @@
 #include <cmath>
 #include <memory>
 
-#include "baselines/paper_task.h"
 #include "handy/common/angles.h"
 #include "handy/common/error.h"
 #include "handy/guidance/los_guidance.h"
 #include "handy/kinematics/kinematics.h"
+#include "testing/paper_task.h"
 
 namespace handy {
 namespace {

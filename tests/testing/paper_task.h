@@ -1,4 +1,4 @@
-// The paper's seabed-scanning task (implementation-notes section 4) run in closed loop with any
+// The paper's seabed-scanning task (docs/conventions.md section 4) run in closed loop with any
 // controller, reduced to the numbers the baseline tests and docs/baselines.md compare.
 #pragma once
 

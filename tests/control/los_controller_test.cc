@@ -7,11 +7,11 @@
 #include <cmath>
 #include <memory>
 
-#include "baselines/paper_task.h"
 #include "handy/common/angles.h"
 #include "handy/common/error.h"
 #include "handy/control/los_controller.h"
 #include "handy/control/sliding_mode_controller.h"
+#include "testing/paper_task.h"
 
 namespace handy {
 namespace {

@@ -97,7 +97,7 @@ TEST(HandyMatrix, MaskedKinematicStageIsEqs19And20) {
 }
 
 TEST(HandyMatrix, WithoutTheMaskTheKinematicStageIsNotEq19) {
-  // Implementation-notes section 2: H T⁻¹ nu~ alone keeps u_c = u~ - ez q~ (row 1 of T⁻¹),
+  // docs/conventions.md section 2: H T⁻¹ nu~ alone keeps u_c = u~ - ez q~ (row 1 of T⁻¹),
   // which eq. (19a) does not have.
   const Vector3 E(0.2, 0.0, 0.2);
   Vector6 nt;
@@ -128,7 +128,7 @@ TEST(HandyMatrix, WithoutTheMaskTheKinematicStageIsNotEq19) {
 }
 
 TEST(HandyMatrix, HProducesTheVelocityOfEOnControlledDofs) {
-  // What H achieves (implementation-notes section 2): T nu_c = nu~_E on every DOF controlled
+  // What H achieves (docs/conventions.md section 2): T nu_c = nu~_E on every DOF controlled
   // at E, and nu_c = 0 on every DOF not actuated.
   Rng rng(43);
   for (int n = 0; n < 500; ++n) {
@@ -162,7 +162,7 @@ TEST(HandyMatrix, ExactHEqualsAlgorithm1ForOneCompensation) {
 
 TEST(HandyMatrix, ExactHSolvesTheTaskRowsWhereAlgorithm1DoesNot) {
   // With e_y != 0, Algorithm 1 leaves a cross term; the exact H still gives T nu_c = nu~_E on
-  // the DOFs controlled at E (implementation-notes section 2).
+  // the DOFs controlled at E (docs/conventions.md section 2).
   const Vector3 E(0.2, 0.1, 0.2);
   Rng rng(45);
   double alg1_worst = 0.0;

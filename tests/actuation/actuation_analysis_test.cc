@@ -9,7 +9,7 @@
 #include "handy/actuation/thrusters.h"
 #include "handy/guidance/solutions.h"
 #include "testing/fixtures.h"
-#include "vehicles/shipped_vehicles.h"
+#include "testing/shipped_vehicles.h"
 
 namespace handy {
 namespace {

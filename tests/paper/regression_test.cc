@@ -81,8 +81,8 @@ INSTANTIATE_TEST_SUITE_P(PaperScenarios, Regression, ::testing::ValuesIn(kPinned
                            return n;
                          });
 
-// The paper's claims these numbers carry (notes section 4): both solutions keep E within
-// about 6 mm, H_r turns up to ~15 deg in yaw while H_p rolls ~19 deg, thrust under 10 N;
+// The paper's claims these numbers carry (docs/conventions.md section 4): both solutions keep E
+// within about 6 mm, H_r turns up to ~15 deg in yaw while H_p rolls ~19 deg, thrust under 10 N;
 // without H the lateral error stays at 0.5 m while the others converge.
 TEST(Regression, PinnedNumbersShowThePaperBehaviour) {
   for (const Pinned& p : kPinned) {

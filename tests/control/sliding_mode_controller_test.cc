@@ -5,12 +5,12 @@
 
 #include <cmath>
 
-#include "baselines/paper_task.h"
 #include "handy/common/angles.h"
 #include "handy/common/error.h"
 #include "handy/control/sliding_mode_controller.h"
 #include "handy/kinematics/kinematics.h"
 #include "handy/sim/rk4.h"
+#include "testing/paper_task.h"
 
 namespace handy {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "handy/actuation/thrusters.h"
 #include "testing/fixtures.h"
-#include "vehicles/shipped_vehicles.h"
+#include "testing/shipped_vehicles.h"
 
 namespace handy {
 namespace {
@@ -16,7 +16,7 @@ using testing::kPitch;
 using testing::kRoll;
 using testing::kYaw;
 
-// Independent closed form for diagonal added mass (implementation-notes section 3):
+// Independent closed form for diagonal added mass (docs/conventions.md section 3):
 // pitch k(U) = (z_G W - z_B B) - (X_udot - Z_wdot) U^2, roll k = z_G W - z_B B (a roll about
 // the velocity axis leaves the flow along x), yaw k = -(X_udot - Y_vdot) U^2.
 struct ClosedForm {

@@ -1,4 +1,4 @@
-// Reference trajectories: the seabed scan of paper section 2.1 / implementation-notes section 4
+// Reference trajectories: the seabed scan of paper section 2.1 / docs/conventions.md section 4
 // (geometry, timing, derivatives), the smooth start/stop ramps and the straight line.
 #include "handy/trajectory/trajectory.h"
 
@@ -98,7 +98,7 @@ TEST(Trajectory, SeabedScanIsContinuousAtJunctions) {
     const Reference a = scan->Evaluate(tj - d), b = scan->Evaluate(tj + d);
     EXPECT_LT((b.eta - a.eta).norm(), 1e-8) << "t = " << tj;              // position and yaw
     EXPECT_LT((b.eta_dot.head<3>() - a.eta_dot.head<3>()).norm(), 1e-8);  // velocity
-    // The yaw rate jumps by U/R (plain semicircles; implementation-notes section 4).
+    // The yaw rate jumps by U/R (plain semicircles; docs/conventions.md section 4).
     EXPECT_NEAR(std::abs(b.eta_dot(5) - a.eta_dot(5)), 0.25 / 1.5, 1e-9) << "t = " << tj;
   }
 }

@@ -15,7 +15,7 @@
 #include "handy/model/stability.h"
 #include "handy/sim/simulator.h"
 #include "testing/closed_loop.h"
-#include "vehicles/shipped_vehicles.h"
+#include "testing/shipped_vehicles.h"
 
 namespace handy {
 namespace {
@@ -74,7 +74,7 @@ Outcome Simulate(const std::string& file, const DofMask& task, const Vector3& E,
 const Vector3 kPaperE(0.2, 0, 0.2);
 const Vector3 kTorpedoE(0.8, 0, 0.1);  // bow, just under the hull
 
-// RSM, paper task, seabed scan at 0.25 m/s: both solutions (implementation-notes section 4),
+// RSM, paper task, seabed scan at 0.25 m/s: both solutions (docs/conventions.md section 4),
 // with Algorithm 1 and with the exact H, which coincide for RSM.
 TEST(VehiclesClosedLoop, RsmBothSolutionsBothH) {
   const auto scan = testing::PaperScan();

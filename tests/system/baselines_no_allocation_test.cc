@@ -8,10 +8,10 @@
 #include <memory>
 #include <new>
 
-#include "baselines/paper_task.h"
 #include "handy/control/los_controller.h"
 #include "handy/control/sliding_mode_controller.h"
 #include "handy/sim/simulator.h"
+#include "testing/paper_task.h"
 
 namespace {
 std::atomic<long> g_allocations{0};

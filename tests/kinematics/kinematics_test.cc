@@ -37,7 +37,7 @@ TEST(Kinematics, RotationIsOrthonormalWithDeterminantOne) {
 }
 
 TEST(Kinematics, RotationIsZyxEulerComposition) {
-  // J1 = Rz(psi) Ry(theta) Rx(phi) (Fossen 2021 eq. 2.18; implementation-notes section 1).
+  // J1 = Rz(psi) Ry(theta) Rx(phi) (Fossen 2021 eq. 2.18; docs/conventions.md section 1).
   Rng rng(2);
   for (int n = 0; n < kSamples; ++n) {
     const Vector6 eta = rng.Pose();
@@ -93,7 +93,7 @@ TEST(Kinematics, KinematicMatrixDotMatchesCentralDifference) {
         [](const Vector6& e) { return KinematicMatrixInverse(EulerTrig(e.tail<3>())); }, eta,
         eta_dot);
     EXPECT_LT((KinematicMatrixInverseDot(c, nu) - fd_inv).norm(), kFdTol) << "sample " << n;
-    // d(J⁻¹)/dt = -J⁻¹ J_dot J⁻¹ (implementation-notes section 2).
+    // d(J⁻¹)/dt = -J⁻¹ J_dot J⁻¹ (docs/conventions.md section 2).
     const Matrix6 Ji = KinematicMatrixInverse(c);
     EXPECT_LT((KinematicMatrixInverseDot(c, nu) + Ji * KinematicMatrixDot(c, nu) * Ji).norm(),
               1e-12);

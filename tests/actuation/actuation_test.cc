@@ -72,7 +72,7 @@ TEST(Actuation, RsmConfigurationIsEq10) {
 }
 
 TEST(Actuation, ColumnsAreDirectionAndMoment) {
-  // Column k = [d_k; r_k x d_k], with d normalised (implementation-notes section 3).
+  // Column k = [d_k; r_k x d_k], with d normalised (docs/conventions.md section 3).
   Rng rng(31);
   std::vector<Thruster> t;
   for (int k = 0; k < 7; ++k)
