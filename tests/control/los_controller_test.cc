@@ -10,18 +10,17 @@
 #include "handy/common/angles.h"
 #include "handy/common/error.h"
 #include "handy/control/los_controller.h"
-#include "handy/control/sliding_mode_controller.h"
 #include "testing/paper_task.h"
 
 namespace handy {
 namespace {
 
-using baselines_test::BaselineScan;
-using baselines_test::kPaperE;
+using testing::kPaperE;
+using testing::PaperScan;
 using testing::RsmModel;
 
 const PathTrajectory& Scan() {
-  static const auto traj = BaselineScan();
+  static const auto traj = PaperScan();
   return *traj;
 }
 
@@ -99,16 +98,6 @@ TEST(LosController, BadVehicleOrParametersAreRejected) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "controller.yaw_damping");
   }
-}
-
-TEST(SlidingModeController, HoldsTheStateOnTheTargetExactly) {
-  const auto model = RsmModel();
-  SlidingModeController smc(model, SmcParams{});
-  const ControlInput in = OnTarget(10.0);
-  ControlOutput out;
-  smc.Step(in, 0.01, &out);
-  const Vector6 nu_dot = model->Acceleration(in.eta, in.nu, out.tau, Vector3::Zero());
-  for (int k : kBaselineActuated) EXPECT_NEAR(nu_dot(k), 0.0, 1e-12) << "DOF " << k;
 }
 
 }  // namespace

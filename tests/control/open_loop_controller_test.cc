@@ -1,32 +1,15 @@
 // The open-loop controller: rest is conserved exactly with W = B and r_G = r_B; thrust steps
-// give a finite response that is reproducible bit for bit; the step never allocates; bad
-// forces are rejected with the key.
+// give a finite response that is reproducible bit for bit; bad forces are rejected with the
+// key. (Its Step is allocation-free: the controller contract, controller_contract_test.cc.)
 #include "handy/control/open_loop_controller.h"
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
 #include "handy/common/error.h"
 #include "handy/sim/simulator.h"
 #include "testing/fixtures.h"
-
-// A counting global operator new for StepNeverAllocates (malloc/free underneath, which GCC's
-// -Wmismatched-new-delete cannot see through).
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<long> g_news{0};
-}  // namespace
-void* operator new(std::size_t n) {
-  g_news.fetch_add(1);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace handy {
 namespace {
@@ -113,23 +96,6 @@ TEST(OpenLoop, ConstantSurgeThrustReachesTheDragSpeed) {
   const std::vector<Sample> log = Simulate(model, c, sc);
   EXPECT_NEAR(log.back().nu(0), std::sqrt(10.0 / 20.4), 1e-9);
   EXPECT_LT(log.back().nu.tail<5>().cwiseAbs().maxCoeff(), 1e-12);
-}
-
-TEST(OpenLoop, StepNeverAllocates) {
-  const VehicleModel model(testing::RsmParams());
-  OpenLoopController c(
-      model.params().thrusters,
-      std::vector<ThrustStep>{{0.0, Forces({1, 1, 0, 0})}, {0.5, Forces({1, 2, 3, 4})}});
-  ControlInput in;
-  ControlOutput out;
-  c.Step(in, 0.01, &out);  // warm-up
-  const long before = g_news.load();
-  for (int k = 0; k < 1000; ++k) {
-    in.t = 0.001 * k;
-    c.Step(in, 0.01, &out);
-  }
-  EXPECT_EQ(g_news.load(), before);
-  EXPECT_EQ(out.u(3), 4.0);
 }
 
 TEST(OpenLoop, BadForcesNameTheKey) {

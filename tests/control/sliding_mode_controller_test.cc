@@ -1,12 +1,14 @@
 // The SMC baseline's surfaces (baselines.md section 2.3): errors of E in the reference's heading
 // frame with their signs and the ±pi wrap, sigma_dot = F + G tau_a checked against a central
-// difference along the true model's motion, the yaw-surface pole placement, and bad input.
+// difference along the true model's motion, the yaw-surface pole placement, bad input, and on
+// the target the control holds the state exactly in the model.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "handy/common/angles.h"
 #include "handy/common/error.h"
+#include "handy/control/los_controller.h"  // kBaselineActuated
 #include "handy/control/sliding_mode_controller.h"
 #include "handy/kinematics/kinematics.h"
 #include "handy/sim/rk4.h"
@@ -15,8 +17,8 @@
 namespace handy {
 namespace {
 
-using baselines_test::BaselineScan;
-using baselines_test::kPaperE;
+using testing::kPaperE;
+using testing::PaperScan;
 using testing::RsmModel;
 
 ControlInput InputAt(const PathTrajectory& traj, double t, const Vector3& offset_ned,
@@ -31,7 +33,7 @@ ControlInput InputAt(const PathTrajectory& traj, double t, const Vector3& offset
 }
 
 TEST(SmcSurfaces, ErrorsOfEInTheReferenceFrameWithSigns) {
-  const auto traj = BaselineScan();
+  const auto traj = PaperScan();
   SlidingModeController smc(RsmModel(), SmcParams{});
   const double t_rail2 = (traj->path().segments()[2].s_begin + 5.0) / 0.25;  // heading pi
   for (const double side : {-1.0, 1.0}) {
@@ -47,7 +49,7 @@ TEST(SmcSurfaces, ErrorsOfEInTheReferenceFrameWithSigns) {
 }
 
 TEST(SmcSurfaces, YawWrapsAtPi) {
-  const auto traj = BaselineScan();
+  const auto traj = PaperScan();
   SlidingModeController smc(RsmModel(), SmcParams{});
   const double t = (traj->path().segments()[2].s_begin + 5.0) / 0.25;
   ControlInput a = InputAt(*traj, t, Vector3(0.0, 0.05, 0.0), 0.02);  // yaw pi + 0.02
@@ -70,7 +72,7 @@ TEST(SmcSurfaces, YawWrapsAtPi) {
 // rail and in a turn, with a perturbed state and random actuated wrenches.
 TEST(SmcSurfaces, SigmaDotIsAffineInTheActuatedWrench) {
   const auto model = RsmModel();
-  const auto traj = BaselineScan();
+  const auto traj = PaperScan();
   SlidingModeController smc(model, SmcParams{});
   testing::Rng rng(7);
   const double kH = 1e-4;
@@ -164,6 +166,16 @@ TEST(SmcParams, BadInputIsRejectedWithTheKey) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "vehicle.thrusters");
   }
+}
+
+TEST(SlidingModeController, HoldsTheStateOnTheTargetExactly) {
+  const auto model = RsmModel();
+  SlidingModeController smc(model, SmcParams{});
+  const ControlInput in = InputAt(*PaperScan(), 10.0, Vector3::Zero(), 0.0);
+  ControlOutput out;
+  smc.Step(in, 0.01, &out);
+  const Vector6 nu_dot = model->Acceleration(in.eta, in.nu, out.tau, Vector3::Zero());
+  for (int k : kBaselineActuated) EXPECT_NEAR(nu_dot(k), 0.0, 1e-12) << "DOF " << k;
 }
 
 }  // namespace

@@ -9,8 +9,8 @@
 #include "handy/common/error.h"
 #include "handy/control/handy_controller.h"
 #include "handy/kinematics/kinematics.h"
-#include "testing/closed_loop.h"
 #include "testing/fixtures.h"
+#include "testing/paper_task.h"
 
 namespace handy {
 namespace {
@@ -258,7 +258,7 @@ TEST(HandyMatrix, ControlledAtEGivesThePaperMasks) {
 
 TEST(HandyMatrix, ParseDofListRoundTrip) {
   EXPECT_EQ(ParseDofList("surge, sway,heave,yaw", "controller.task"), HeP());
-  EXPECT_EQ(ParseDofList("yaw+pitch", "controller.solution"), testing::Freed({4, 5}));
+  EXPECT_EQ(ParseDofList("yaw+pitch", "controller.solution"), testing::Mask({4, 5}));
   EXPECT_EQ(DofListString(HeR()), "surge, sway, heave, roll");
   try {
     ParseDofList("surge,swy", "controller.task");

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "handy/guidance/handy_matrix.h"
-#include "testing/closed_loop.h"
 #include "testing/fixtures.h"
+#include "testing/paper_task.h"
 
 namespace handy {
 namespace {

@@ -15,13 +15,13 @@
 namespace handy {
 namespace {
 
-using baselines_test::BaselineScan;
-using baselines_test::kPaperE;
+using testing::kPaperE;
+using testing::PaperScan;
 
 // The paper scan: rail 0 north from (0,0), turn 1 to starboard around (10, 1.5), rail 2 south
 // from (10, 3) (heading pi), turn 3 to port around (0, 4.5), rail 4 north from (0, 6).
 const Path& ScanPath() {
-  static const auto traj = BaselineScan();
+  static const auto traj = PaperScan();
   return traj->path();
 }
 constexpr double kR = 1.5;
@@ -131,7 +131,7 @@ class LosGuidanceTest : public ::testing::Test {
     *nu << U, 0, 0, 0, 0, 0;
   }
   static Reference Target(double s) {
-    static const auto traj = BaselineScan();
+    static const auto traj = PaperScan();
     return traj->Evaluate(s / 0.25);
   }
 };

@@ -1,4 +1,4 @@
-// Solution enumeration (issue 4): the expected lists per shipped vehicle, written by hand
+// Solution enumeration: the expected lists per shipped vehicle, written by hand
 // first, then property tests over random layouts, tracking points and tasks.
 #include "handy/guidance/solutions.h"
 

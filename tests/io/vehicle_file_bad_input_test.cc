@@ -1,4 +1,4 @@
-// Bad vehicle files give a clear error naming the file, the thruster and the field (issue 4).
+// Bad vehicle files give a clear error naming the file, the thruster and the field.
 // The checks live in the core's ValidateVehicleParams; this goes through the file loader.
 #include <gtest/gtest.h>
 

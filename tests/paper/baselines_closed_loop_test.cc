@@ -17,15 +17,15 @@
 namespace handy {
 namespace {
 
-using baselines_test::BaselineScan;
-using baselines_test::RunPaperTask;
-using baselines_test::TaskResult;
+using testing::PaperScan;
 using testing::RsmModel;
+using testing::RunPaperTask;
+using testing::TaskResult;
 
 const Vector3 kCurrent(0.05 * std::cos(kPi / 4.0), 0.05 * std::sin(kPi / 4.0), 0.0);
 
 const PathTrajectory& Scan() {
-  static const auto traj = BaselineScan();
+  static const auto traj = PaperScan();
   return *traj;
 }
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "handy/common/angles.h"
-#include "testing/closed_loop.h"
 #include "testing/fixtures.h"
+#include "testing/paper_task.h"
 
 namespace handy {
 namespace {
@@ -16,46 +16,36 @@ namespace {
 using testing::PeakAbs;
 using testing::PeakError;
 
-struct TaskPeaks {
-  double ex, ey, ez, epsi_deg, phi_deg, theta_deg, thrust;
-};
-
-TaskPeaks RunPaperTask(const DofMask& freed) {
-  const auto model = testing::RsmModel();
-  const auto scan = testing::PaperScan();
-  const testing::ClosedLoopRun run =
-      testing::RunHandy(model, testing::PaperControllerParams(freed), *scan, testing::PaperStart());
-  EXPECT_EQ(run.status, SimulationStatus::kFinished) << run.message;
-  EXPECT_EQ(run.log.size(), 15771u);
-  TaskPeaks p;
-  p.ex = PeakError(run.log, 0);
-  p.ey = PeakError(run.log, 1);
-  p.ez = PeakError(run.log, 2);
-  p.epsi_deg = Deg(PeakError(run.log, 5));
-  p.phi_deg = Deg(PeakAbs(run.log, [](const Sample& s) { return s.eta(3); }));
-  p.theta_deg = Deg(PeakAbs(run.log, [](const Sample& s) { return s.eta(4); }));
-  p.thrust = PeakAbs(run.log, [](const Sample& s) { return s.control.u.cwiseAbs().maxCoeff(); });
-  return p;
+/// The paper task with Table 1's controller and the given compensation.
+testing::TaskResult RunPaperTask(const DofMask& freed) {
+  HandyController controller(testing::RsmModel(), testing::PaperControllerParams(freed));
+  std::vector<Sample> log;
+  const testing::TaskResult r =
+      testing::RunPaperTask(controller, *testing::PaperScan(), Vector3::Zero(), &log);
+  EXPECT_EQ(r.status, SimulationStatus::kFinished) << r.message;
+  EXPECT_EQ(log.size(), 15771u);
+  return r;
 }
 
 TEST(PaperClaims, BothSolutionsTrackTheSeabedScan) {
-  const TaskPeaks hp = RunPaperTask(testing::RollCompensation());
-  const TaskPeaks hr = RunPaperTask(testing::YawCompensation());
+  const testing::TaskResult hp = RunPaperTask(testing::RollCompensation());
+  const testing::TaskResult hr = RunPaperTask(testing::YawCompensation());
   for (const auto& [name, p] : {std::pair{"H_p", hp}, std::pair{"H_r", hr}}) {
     std::printf(
         "%s: peak |e_x| %.4f m, |e_y| %.4f m, |e_z| %.4f m, |e_psi| %.2f deg, "
         "|phi| %.2f deg, |theta| %.2f deg, |u| %.2f N\n",
-        name, p.ex, p.ey, p.ez, p.epsi_deg, p.phi_deg, p.theta_deg, p.thrust);
+        name, p.max_e[0], p.max_e[1], p.max_e[2], p.max_e_psi_deg, p.max_roll_deg, p.max_pitch_deg,
+        p.peak_thrust);
     // E stays within 5 cm of the reference in x, y and z (section 5.1).
-    EXPECT_LT(p.ex, 0.05) << name;
-    EXPECT_LT(p.ey, 0.05) << name;
-    EXPECT_LT(p.ez, 0.05) << name;
+    EXPECT_LT(p.max_e[0], 0.05) << name;
+    EXPECT_LT(p.max_e[1], 0.05) << name;
+    EXPECT_LT(p.max_e[2], 0.05) << name;
   }
   // H_r gives up yaw to make sway: its yaw error is much larger than H_p's (Fig. 7) ...
-  EXPECT_GT(hr.epsi_deg, 2.0 * hp.epsi_deg);
+  EXPECT_GT(hr.max_e_psi_deg, 2.0 * hp.max_e_psi_deg);
   // ... while H_p rolls into the turns and H_r stays upright.
-  EXPECT_GT(hp.phi_deg, 5.0);
-  EXPECT_LT(hr.phi_deg, 3.0);
+  EXPECT_GT(hp.max_roll_deg, 5.0);
+  EXPECT_LT(hr.max_roll_deg, 3.0);
 }
 
 /// The Fig. 6 set-up: straight rail of 20 m along +x, E started `offset` to starboard, 60 s.

@@ -10,8 +10,8 @@
 
 #include "handy/control/handy_controller.h"
 #include "handy/sim/simulator.h"
-#include "testing/closed_loop.h"
 #include "testing/fixtures.h"
+#include "testing/paper_task.h"
 
 namespace handy {
 namespace {

@@ -1,4 +1,4 @@
-// Closed loop for every solution of every shipped vehicle on a task it can do (issue 4):
+// Closed loop for every solution of every shipped vehicle on a task it can do:
 // bounded, and E tracks within a stated tolerance; where the enumeration finds no solution,
 // the tool says why before any simulation.
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@
 #include "handy/guidance/solutions.h"
 #include "handy/model/stability.h"
 #include "handy/sim/simulator.h"
-#include "testing/closed_loop.h"
+#include "testing/paper_task.h"
 #include "testing/shipped_vehicles.h"
 
 namespace handy {
@@ -71,7 +71,7 @@ Outcome Simulate(const std::string& file, const DofMask& task, const Vector3& E,
   return o;
 }
 
-const Vector3 kPaperE(0.2, 0, 0.2);
+using testing::kPaperE;
 const Vector3 kTorpedoE(0.8, 0, 0.1);  // bow, just under the hull
 
 // RSM, paper task, seabed scan at 0.25 m/s: both solutions (docs/conventions.md section 4),
@@ -91,12 +91,18 @@ TEST(VehiclesClosedLoop, RsmBothSolutionsBothH) {
 }
 
 // BlueROV2, paper task: fully actuated, no compensation (H = diag(h_OB)); pitch, the one
-// unactuated DOF, is statically stable at 0.25 m/s (critical 0.316 m/s).
+// unactuated DOF, is statically stable at 0.25 m/s (critical 0.3163 m/s, derived below).
 TEST(VehiclesClosedLoop, BlueRov2NoCompensation) {
   const auto model = testing::ShippedModel("bluerov2.yaml");
   const StabilityReport st = CheckStaticStability(*model, 0.25, ActuatedDofs(model->B()));
   EXPECT_TRUE(st.warnings.empty());
-  EXPECT_NEAR(st.rotations[1].critical_speed, 0.316, 0.001);
+  // k_pitch(U) = (z_G W - z_B B) - (X_udot - Z_wdot) U^2 (model/stability.h) with the file's
+  // von Benzon values: z_G = -0.085 m, W = 13.5 kg 9.82 m/s^2, z_B = -0.095 m, B = 1000 kg/m^3
+  // 0.0134 m^3 9.82 m/s^2, X_udot = -6.36 kg, Z_wdot = -18.68 kg: critical U = 0.3163 m/s.
+  const double W = 13.5 * 9.82, B = 1000.0 * 0.0134 * 9.82;
+  const double U_critical = std::sqrt((-0.085 * W + 0.095 * B) / (-6.36 + 18.68));
+  EXPECT_NEAR(st.rotations[1].critical_speed, U_critical, 1e-9);
+  EXPECT_NEAR(U_critical, 0.3163, 5e-5);
   const auto scan = testing::PaperScan();
   const Outcome o = Simulate("bluerov2.yaml", kPaperTask, kPaperE, "auto", false, *scan, 0.25);
   ASSERT_EQ(o.status, SimulationStatus::kFinished) << o.message;

@@ -3,6 +3,7 @@
 // checks that vehicles/rsm.yaml gives exactly these parameters.
 #pragma once
 
+#include <initializer_list>
 #include <memory>
 #include <random>
 
@@ -36,6 +37,16 @@ inline VehicleParams RsmParams() {
 
 inline std::shared_ptr<const VehicleModel> RsmModel() {
   return std::make_shared<const VehicleModel>(RsmParams());
+}
+
+// DOF indices, for readable masks.
+inline constexpr int kSurge = 0, kSway = 1, kHeave = 2, kRoll = 3, kPitch = 4, kYaw = 5;
+
+/// A mask with the given DOFs set (0-based: kRoll = 3, kYaw = 5).
+inline DofMask Mask(std::initializer_list<int> dofs) {
+  DofMask m = DofMask::Zero();
+  for (int d : dofs) m(d) = 1.0;
+  return m;
 }
 
 /// h_OB of RSM (paper eq. 23) and the two solutions' h_E.

@@ -1,5 +1,4 @@
-// Thruster configuration matrix (paper eqs. 9-10), its Moore-Penrose pseudo-inverse (eq. 11),
-// the actuated DOFs h_OB (eq. 23) and thrust allocation with limits.
+// Thrust allocation (paper eq. 11) with limits.
 #include <gtest/gtest.h>
 
 #include <Eigen/QR>
@@ -33,86 +32,7 @@ std::vector<Thruster> EightThrusters(double limit) {
   return t;
 }
 
-ConfigMatrix RandomConfig(Rng& rng, int n) {
-  ConfigMatrix B(6, n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < 6; ++i) B(i, j) = rng.Uniform(-1.0, 1.0);
-  return B;
-}
-
-void ExpectPenrose(const ConfigMatrix& B, double tol) {
-  const AllocationMatrix P = PseudoInverse(B);
-  ASSERT_EQ(P.rows(), B.cols());
-  ASSERT_EQ(P.cols(), 6);
-  const Eigen::MatrixXd Bd = B, Pd = P;
-  EXPECT_LT((Bd * Pd * Bd - Bd).norm(), tol);
-  EXPECT_LT((Pd * Bd * Pd - Pd).norm(), tol * (1.0 + Pd.norm()));
-  const Eigen::MatrixXd BP = Bd * Pd, PB = Pd * Bd;
-  EXPECT_LT((BP - BP.transpose()).norm(), tol);
-  EXPECT_LT((PB - PB.transpose()).norm(), tol);
-  // The pseudo-inverse is unique: an independent (orthogonal-decomposition) one must agree.
-  const Eigen::MatrixXd ref =
-      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(Bd).pseudoInverse();
-  EXPECT_LT((Pd - ref).norm(), tol * (1.0 + ref.norm()));
-}
-
-TEST(Actuation, RsmConfigurationIsEq10) {
-  const auto model = testing::RsmModel();
-  const double R = 0.2;
-  Eigen::Matrix<double, 6, 4> eq10;
-  eq10 << 1, 1, 0, 0,  //
-      0, 0, 0, 0,      //
-      0, 0, 1, 1,      //
-      0, 0, -R, R,     //
-      0, 0, 0, 0,      //
-      R, -R, 0, 0;
-  ASSERT_EQ(model->B().cols(), 4);
-  EXPECT_EQ(Eigen::MatrixXd(model->B()), Eigen::MatrixXd(eq10));  // exactly, entry by entry
-  EXPECT_EQ(ActuatedDofs(model->B()), testing::RsmActuated());
-}
-
-TEST(Actuation, ColumnsAreDirectionAndMoment) {
-  // Column k = [d_k; r_k x d_k], with d normalised (docs/conventions.md section 3).
-  Rng rng(31);
-  std::vector<Thruster> t;
-  for (int k = 0; k < 7; ++k)
-    t.push_back({"T" + std::to_string(k), rng.Vec3(-1, 1), rng.Vec3(-1, 1)});
-  const ConfigMatrix B = ConfigurationMatrix(t);
-  for (int k = 0; k < 7; ++k) {
-    const Vector3 d = t[static_cast<size_t>(k)].direction.normalized();
-    EXPECT_LT((B.col(k).head<3>() - d).norm(), 1e-15);
-    EXPECT_LT((B.col(k).tail<3>() - t[static_cast<size_t>(k)].position.cross(d)).norm(), 1e-15);
-  }
-}
-
-TEST(Actuation, PseudoInverseSatisfiesPenroseIdentities) {
-  ExpectPenrose(testing::RsmModel()->B(), 1e-12);
-  ExpectPenrose(ConfigurationMatrix(EightThrusters(1.0)), 1e-12);
-  Rng rng(32);
-  for (int n = 1; n <= kMaxThrusters; ++n) {
-    // Random B is well conditioned (cond ~ 10-100); B⁺ from (B Bᵀ)⁺ squares it.
-    for (int trial = 0; trial < 5; ++trial) ExpectPenrose(RandomConfig(rng, n), 1e-9);
-  }
-  // Rank-deficient: repeated and zero columns.
-  for (int trial = 0; trial < 20; ++trial) {
-    ConfigMatrix B = RandomConfig(rng, 8);
-    B.col(3) = B.col(0);
-    B.col(5) = -2.0 * B.col(1);
-    B.col(7).setZero();
-    ExpectPenrose(B, 1e-9);
-  }
-}
-
-TEST(Actuation, ActuatedDofsOfOtherLayouts) {
-  EXPECT_EQ(ActuatedDofs(ConfigurationMatrix(EightThrusters(1.0))), DofMask::Ones());
-  // One surge thruster on the centre line: surge only.
-  EXPECT_EQ(ActuatedDofs(ConfigurationMatrix({{"T", {-0.3, 0, 0}, {1, 0, 0}}})),
-            (DofMask() << 1, 0, 0, 0, 0, 0).finished());
-  // Off the centre line it couples surge and yaw: neither alone is in range(B).
-  EXPECT_EQ(ActuatedDofs(ConfigurationMatrix({{"T", {-0.3, 0.2, 0}, {1, 0, 0}}})), DofMask::Zero());
-}
-
-TEST(Actuation, AllocationReproducesWrenchesInRange) {
+TEST(Allocator, AllocationReproducesWrenchesInRange) {
   Rng rng(33);
   const auto rsm = testing::RsmModel();
   for (const auto& thrusters : {rsm->params().thrusters, EightThrusters(1.0)}) {
@@ -136,7 +56,7 @@ TEST(Actuation, AllocationReproducesWrenchesInRange) {
   }
 }
 
-TEST(Actuation, RsmAllocationDropsSwayAndPitch) {
+TEST(Allocator, RsmAllocationDropsSwayAndPitch) {
   // u = B⁺ tau gives the least-squares wrench: the sway and pitch parts are lost (section 2.4).
   const auto rsm = testing::RsmModel();
   const ThrustAllocator alloc(rsm->params().thrusters);
@@ -149,7 +69,7 @@ TEST(Actuation, RsmAllocationDropsSwayAndPitch) {
   EXPECT_LT((alloc.B() * u - expected).norm(), 1e-12);
 }
 
-TEST(Actuation, LimitsAreRespectedAndSaturationFlagged) {
+TEST(Allocator, LimitsAreRespectedAndSaturationFlagged) {
   Rng rng(34);
   const double L = 5.0;
   for (const auto& thrusters : {testing::RsmParams().thrusters, EightThrusters(L)}) {
@@ -185,7 +105,7 @@ TEST(Actuation, LimitsAreRespectedAndSaturationFlagged) {
   }
 }
 
-TEST(Actuation, RedistributionKeepsTheWrenchExactWhenFeasible) {
+TEST(Allocator, RedistributionKeepsTheWrenchExactWhenFeasible) {
   // One thruster with a tight limit, the other seven with ample room: the clamped thruster's
   // share must move to the others without changing the wrench (two spare DOFs of thrust).
   Rng rng(35);
@@ -213,7 +133,7 @@ TEST(Actuation, RedistributionKeepsTheWrenchExactWhenFeasible) {
   }
 }
 
-TEST(Actuation, InfeasibleWrenchStaysWithinLimits) {
+TEST(Allocator, InfeasibleWrenchStaysWithinLimits) {
   // RSM has no spare thruster: a surge demand beyond 2 x max cannot be met, but the forces
   // must still respect the limits, and what can be given is given.
   std::vector<Thruster> t = testing::RsmParams().thrusters;
