@@ -5,7 +5,7 @@ Python against the CLI's own run folder, bad input, and runs in parallel threads
 Run:  HANDY_BUILD_DIR=build-py PYTHONPATH=build-py/python /usr/bin/python3 -m pytest python/tests
 The build folder (absolute, or relative to the repository; default build-test) must hold the
 module (<build>/python/handy) and, for the CLI comparisons, the `handy` binary; a build without
-the module skips this file.
+the module skips this file (fails it when CI is set).
 """
 
 import json
@@ -22,7 +22,11 @@ REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 BUILD = os.environ.get("HANDY_BUILD_DIR", "build-test")
 BUILD = BUILD if os.path.isabs(BUILD) else os.path.join(REPO, BUILD)
 sys.path.insert(0, os.path.join(BUILD, "python"))
-handy = pytest.importorskip("handy", reason=f"handy module not built in {BUILD}/python")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from missing_part import import_or_missing, missing  # noqa: E402
+from rsm_model import coriolis_force, damping_force, restoring_force, rsm_mass_matrices  # noqa: E402,E501
+
+handy = import_or_missing("handy", f"handy module not built in {BUILD}/python")
 
 CLI = os.path.join(BUILD, "handy")
 PAPER_HP = os.path.join(REPO, "scenarios", "paper-hp.yaml")
@@ -37,7 +41,7 @@ TIMING_KEYS = {"wall_time_s", "steps_per_second"}
 
 def need_cli():
     if not os.access(CLI, os.X_OK):
-        pytest.skip(f"CLI not built: {CLI}")
+        missing(f"CLI not built: {CLI}")
 
 
 def cli(*args):
@@ -154,11 +158,15 @@ def test_kinematics_inverses_and_velocity_of_E_by_finite_differences():
 # --- vehicle model ----------------------------------------------------------------------------
 
 def test_vehicle_model_satisfies_eq7_and_eq10():
+    # The expected terms are written out in numpy from Table 1 (rsm_model.py), not taken from
+    # the module's own coriolis/damping/restoring.
     v = handy.VehicleModel(RSM)
     assert v.name == "RSM" and v.thruster_names == ["T1", "T2", "T3", "T4"]
-    np.testing.assert_allclose(v.M, v.M_RB + v.M_A, atol=1e-14)
-    np.testing.assert_allclose(v.M, v.M.T, atol=1e-14)
-    assert v.M_RB[0, 0] == pytest.approx(18.7)
+    M_RB, M_A = rsm_mass_matrices()
+    np.testing.assert_allclose(v.M_RB, M_RB, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(v.M_A, M_A, rtol=0, atol=1e-14)
+    M = M_RB + M_A
+    np.testing.assert_allclose(v.M, M, rtol=0, atol=1e-14)
     R = 0.2  # eq. (10), R the hull radius of Table 1's RSM (docs/conventions.md section 3)
     B = np.array([[1, 1, 0, 0], [0, 0, 0, 0], [0, 0, 1, 1],
                   [0, 0, -R, R], [0, 0, 0, 0], [R, -R, 0, 0]])
@@ -169,11 +177,15 @@ def test_vehicle_model_satisfies_eq7_and_eq10():
         eta = np.concatenate([rng.normal(size=3), rng.uniform(-1, 1, size=3)])
         nu, tau = 0.3 * rng.normal(size=6), rng.normal(size=6)
         nu_dot = v.acceleration(eta, nu, tau)
-        # M nu_dot + C(nu) nu + D(nu) nu + g(eta) = tau (paper eq. 7, no current).
-        np.testing.assert_allclose(v.M @ nu_dot + v.coriolis(nu) + v.damping(nu) + v.restoring(eta),
-                                   tau, atol=1e-12)
-        np.testing.assert_allclose(v.coriolis(nu),
-                                   v.coriolis_rigid_body(nu) + v.coriolis_added_mass(nu), atol=1e-14)
+        # M nu_dot + C(nu) nu + D(nu) nu + g(eta) = tau (paper eq. 7, no current; C from the
+        # whole M: RSM keeps the Munk moment).
+        C, D, g = coriolis_force(M, nu), damping_force(nu), restoring_force(eta)
+        np.testing.assert_allclose(M @ nu_dot + C + D + g, tau, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(v.coriolis(nu), C, rtol=0, atol=1e-13)
+        np.testing.assert_allclose(v.coriolis_rigid_body(nu), coriolis_force(M_RB, nu), atol=1e-13)
+        np.testing.assert_allclose(v.coriolis_added_mass(nu), coriolis_force(M_A, nu), atol=1e-13)
+        np.testing.assert_allclose(v.damping(nu), D, rtol=0, atol=1e-13)
+        np.testing.assert_allclose(v.restoring(eta), g, rtol=0, atol=1e-12)
         # A current changes the answer (the model uses the relative velocity).
         assert not np.allclose(v.acceleration(eta, nu, tau, [0.3, 0.1, 0]), nu_dot)
 
@@ -298,25 +310,26 @@ def test_failed_run_is_a_status_and_writes_nothing(tmp_path):
 def test_runs_in_threads_release_the_gil_and_agree():
     scenario = handy.load_scenario(PAPER_HP, ["simulation.duration=600"])
     serial = handy.run(scenario).metrics
-    results, gaps = [None, None], []
+    results, started = [None, None], [threading.Event(), threading.Event()]
 
     def work(i):
+        started[i].set()
         results[i] = handy.run(scenario)
 
     threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
     for t in threads:
         t.start()
-    last = time.perf_counter()
-    while any(t.is_alive() for t in threads):  # the main thread keeps running Python meanwhile
-        time.sleep(0.002)
-        now = time.perf_counter()
-        gaps.append(now - last)
-        last = now
+    # The main thread keeps running Python while the runs go on only because a run releases the
+    # GIL: it then sees a run in flight (started, no result yet). A run holding the GIL would
+    # keep the main thread out from its start to its result.
+    started[0].wait()
+    in_flight = 0
+    while any(t.is_alive() for t in threads):
+        in_flight += any(s.is_set() and r is None for s, r in zip(started, results))
+        time.sleep(0.001)
     for t in threads:
         t.join()
+    assert in_flight >= 1
     for r in results:
         assert {k: v for k, v in r.metrics.items() if k not in TIMING_KEYS} == \
             {k: v for k, v in serial.items() if k not in TIMING_KEYS}
-    # Holding the GIL would stall the loop above for a whole run.
-    shortest_run = min(r.wall_time_s for r in results)
-    assert len(gaps) >= 3 and max(gaps) < 0.5 * shortest_run, (max(gaps), shortest_run)

@@ -6,7 +6,7 @@ input raises ValueError naming the argument.
 
 Run:  HANDY_BUILD_DIR=build-py /usr/bin/python3 -m pytest python/tests/test_control.py
 (HANDY_BUILD_DIR: absolute or relative to the repository, default build-test; a build without
-the module skips this file.)
+the module skips this file; with CI set it fails.)
 """
 
 import math
@@ -20,7 +20,12 @@ REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 BUILD = os.environ.get("HANDY_BUILD_DIR", "build-test")
 BUILD = BUILD if os.path.isabs(BUILD) else os.path.join(REPO, BUILD)
 sys.path.insert(0, os.path.join(BUILD, "python"))
-handy = pytest.importorskip("handy", reason=f"handy module not built in {BUILD}/python")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from missing_part import import_or_missing  # noqa: E402
+from rsm_model import coriolis_force, damping_force, restoring_force, rsm_mass_matrices  # noqa: E402,E501
+from rsm_model import coriolis_force, damping_force, restoring_force, rsm_mass_matrices  # noqa: E402,E501
+
+handy = import_or_missing("handy", f"handy module not built in {BUILD}/python")
 # The step API, from the package once python/handy/__init__.py re-exports it, else from the
 # compiled module itself.
 api = handy
@@ -131,8 +136,9 @@ def test_step_outputs_satisfy_eq9_and_eq12(rsm):
     assert out["u"].shape == (rsm.num_thrusters,) and not out["saturated"]
     np.testing.assert_allclose(out["tau"], rsm.B @ out["u"], atol=1e-12)          # eq. (9)
     K = 8.0
-    tau_c = rsm.M @ (out["nu_c_dot"] + K * (out["nu_c"] - nu)) + rsm.coriolis(nu) + \
-        rsm.damping(nu) + rsm.restoring(eta)                                       # eq. (12)
+    M = sum(rsm_mass_matrices())  # eq. (12) with M, C, D, g written out from Table 1
+    tau_c = M @ (out["nu_c_dot"] + K * (out["nu_c"] - nu)) + coriolis_force(M, nu) + \
+        damping_force(nu) + restoring_force(eta)                                   # eq. (12)
     np.testing.assert_allclose(out["tau_c"], tau_c, rtol=1e-12, atol=1e-12)
     # u = B+ tau_c (eq. 11): on the actuated DOFs the thrusters give what was asked.
     np.testing.assert_allclose(out["tau"][H_OB == 1], out["tau_c"][H_OB == 1], atol=1e-9)

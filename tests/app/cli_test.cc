@@ -107,6 +107,11 @@ TEST(Cli, NumericallyFailingRunExits3WithTimeAndVariable) {
   const CliResult r = RunCli(
       {"run", "scenarios/paper-hp.yaml", "--out", dir / "out", "--set", "controller.K=1e300"});
   EXPECT_EQ(r.exit_code, 3);
+  // Why t = 0.020 s: at t = 0 E starts on the reference with chi = 0, so nu_c = nu exactly and
+  // K (nu_c - nu) = 0: a finite step. At t = 0.01 s round-off leaves nu_c - nu of order 1e-17,
+  // times K = 1e300 a wrench of order 1e283 whose RK4 step overflows (C(nu) nu squares the
+  // velocity): the state at t = 0.02 s is the first non-finite one. (The exact step depends on
+  // that round-off: a pin of this run, not a law.)
   EXPECT_EQ(r.err,
             "handy: error: run paper-hp failed: t = 0.020 s: the state became non-finite "
             "(x = -nan); nothing was written\n");

@@ -11,12 +11,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "testing/ci.h"
 #include "testing/cli.h"
 
 namespace handy::io {
@@ -213,6 +216,26 @@ TEST(SweepDraws, SameSeedSameDrawsOtherSeedOtherDraws) {
   EXPECT_LT(min_x, -0.04);
   EXPECT_GT(max_x, 0.04);
   EXPECT_EQ(a[5].draws, SweepDraws(sweep_with(1, 200).monte_carlo, 5));
+  // The draws are the documented generator's numbers (sweep.h), produced here directly: a
+  // std::mt19937_64 per run seeded with std::seed_seq{seed, index} in 32-bit halves, one
+  // uniform_real_distribution per component in file order.
+  for (const size_t i : {size_t{0}, size_t{1}, size_t{137}}) {
+    std::seed_seq seq{1u, 0u, static_cast<uint32_t>(i), 0u};
+    std::mt19937_64 gen(seq);
+    std::vector<double> expected;
+    for (size_t k = 0; k < 5; ++k) {
+      expected.push_back(std::uniform_real_distribution<double>(low[k], high[k])(gen));
+    }
+    EXPECT_EQ(a[i].draws, expected) << i;
+  }
+  // And they are uniform: over the 200 runs the mean of each component is (low + high) / 2
+  // within 4 standard errors (width / sqrt(12 * 200)).
+  for (size_t k = 0; k < 4; ++k) {
+    double mean = 0.0;
+    for (const SweepRun& r : a) mean += r.draws[k] / static_cast<double>(a.size());
+    EXPECT_NEAR(mean, 0.5 * (low[k] + high[k]), 4.0 * (high[k] - low[k]) / std::sqrt(12.0 * 200))
+        << k;
+  }
 }
 
 TEST(SweepFile, ResolvedSweepYamlGivesTheSameRuns) {
@@ -646,7 +669,7 @@ TEST(SweepCommand, RunsWritesTheTablesAndPrintsTheSummary) {
 
 TEST(SweepCommand, DrawsTheFigure) {
   if (std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "no matplotlib for /usr/bin/python3";
+    HANDY_SKIP_OR_FAIL_IN_CI("no matplotlib for /usr/bin/python3");
   }
   TempDir dir;
   const std::string file = WriteFile(

@@ -255,6 +255,56 @@ TEST(VehicleModel, DriftingWithTheCurrentFeelsNoForce) {
   EXPECT_GT(model.Acceleration(Vector6::Zero(), nu, Vector6::Zero(), Vector3::Zero()).norm(), 0.1);
 }
 
+// Under a current the model is M_RB nu_dot + C_RB(nu) nu + M_A nu_r_dot + C_A(nu_r) nu_r +
+// D(nu_r) nu_r + g(eta) = tau with nu_r = nu - [R(Theta)ᵀ v_c; 0] (Fossen 2021 section 10.3):
+// the current is constant in NED, but in the body frame it turns while the body rotates, so
+// nu_r_dot = nu_dot - d/dt(R ᵀ v_c). Checked with that derivative taken by central differences
+// of nu_r along the motion (eta_dot = J(eta) nu, nu_dot from Acceleration), and C, D written
+// out independently (the matrix form of C, the damping from the coefficients), at non-zero
+// angular velocity, with and without the Munk moment.
+TEST(VehicleModel, CurrentEntersThroughTheRateOfTheRelativeVelocity) {
+  Rng rng(30);
+  const double kH = 1e-6;
+  for (const bool munk : {true, false}) {
+    VehicleParams p = RsmParams();
+    p.munk_moment = munk;
+    p.linear_damping << -1.0, -2.0, -3.0, -0.1, -0.2, -0.3;  // both damping terms in play
+    const VehicleModel model(p);
+    double smallest_rotation_term = 1e300;
+    for (int trial = 0; trial < 50; ++trial) {
+      Vector6 eta = rng.Pose();
+      eta(3) = rng.Uniform(-0.5, 0.5);
+      eta(4) = rng.Uniform(-0.5, 0.5);
+      Vector6 nu = rng.Vec6(-0.5, 0.5);
+      nu.tail<3>() = rng.Vec3(-0.5, 0.5);  // rotating
+      const Vector3 vc = rng.Vec3(-0.5, 0.5);
+      const Vector6 tau = rng.Vec6(-10.0, 10.0);
+      const Vector6 nu_dot = model.Acceleration(eta, nu, tau, vc);
+      const Vector6 eta_dot = KinematicMatrix(eta) * nu;
+      const auto relative = [&](double h) {
+        Vector6 nu_r = nu + h * nu_dot;
+        nu_r.head<3>() -=
+            RotationBodyToNed(EulerTrig((eta + h * eta_dot).tail<3>())).transpose() * vc;
+        return nu_r;
+      };
+      const Vector6 nu_r = relative(0.0);
+      const Vector6 nu_r_dot = (relative(kH) - relative(-kH)) / (2.0 * kH);
+      Vector6 C_A_nu_r = CoriolisMatrix(model.M_A(), nu_r) * nu_r;
+      if (!munk) C_A_nu_r.tail<3>() -= nu_r.head<3>().cross((model.M_A() * nu_r).head<3>());
+      const Vector6 D_nu_r = -(p.linear_damping.array() * nu_r.array() +
+                               p.quadratic_damping.array() * nu_r.array() * nu_r.array().abs())
+                                  .matrix();
+      const Vector6 lhs = model.M_RB() * nu_dot + CoriolisMatrix(model.M_RB(), nu) * nu +
+                          model.M_A() * nu_r_dot + C_A_nu_r + D_nu_r + model.Restoring(eta);
+      EXPECT_LT((lhs - tau).norm(), 1e-7) << "munk " << munk << " trial " << trial;
+      // The rotation of the current in the body frame matters here: M_A (nu_r_dot - nu_dot).
+      smallest_rotation_term =
+          std::min(smallest_rotation_term, (model.M_A() * (nu_r_dot - nu_dot)).norm());
+    }
+    EXPECT_GT(smallest_rotation_term, 1e-3);
+  }
+}
+
 TEST(VehicleModel, CurrentBranchIsContinuousAtZeroCurrent) {
   // Acceleration's relative-velocity branch must agree with the still-water branch as v_c -> 0.
   const auto model = testing::RsmModel();

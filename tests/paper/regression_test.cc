@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "handy/io/run.h"
 
@@ -42,12 +44,23 @@ constexpr Pinned kPinned[] = {
       2.632336482122355e-08, -0.5, -2.7889092368837964e-08, 0.0}},
 };
 
+/// The shipped scenario run once per test program (both tests read the same run).
+const RunResult& RunShipped(const std::string& scenario) {
+  static std::map<std::string, RunResult> runs;
+  auto it = runs.find(scenario);
+  if (it == runs.end()) {
+    it = runs.emplace(scenario, RunScenario(LoadScenario(std::string(HANDY_SOURCE_DIR) +
+                                                         "/scenarios/" + scenario + ".yaml")))
+             .first;
+  }
+  return it->second;
+}
+
 class Regression : public ::testing::TestWithParam<Pinned> {};
 
 TEST_P(Regression, MetricsArePinned) {
   const Pinned& p = GetParam();
-  const RunResult r = RunScenario(
-      LoadScenario(std::string(HANDY_SOURCE_DIR) + "/scenarios/" + p.scenario + ".yaml"));
+  const RunResult& r = RunShipped(p.scenario);
   ASSERT_TRUE(r.finished()) << r.message;
   const Metrics& m = r.metrics;
   EXPECT_EQ(m.steps, p.steps);
@@ -81,26 +94,34 @@ INSTANTIATE_TEST_SUITE_P(PaperScenarios, Regression, ::testing::ValuesIn(kPinned
                            return n;
                          });
 
-// The paper's claims these numbers carry (docs/conventions.md section 4): both solutions keep E
-// within about 6 mm, H_r turns up to ~15 deg in yaw while H_p rolls ~19 deg, thrust under 10 N;
-// without H the lateral error stays at 0.5 m while the others converge.
-TEST(Regression, PinnedNumbersShowThePaperBehaviour) {
+// The paper's claims the pinned runs carry (docs/conventions.md section 4), checked on the
+// computed metrics: both solutions keep E within 6 mm, H_r turns up to ~15 deg in yaw while
+// H_p rolls ~19 deg, thrust under 10 N; without H the lateral error stays at 0.5 m while the
+// others converge.
+TEST(Regression, RunsShowThePaperBehaviour) {
   for (const Pinned& p : kPinned) {
     SCOPED_TRACE(p.scenario);
     const std::string s = p.scenario;
+    const RunResult& r = RunShipped(s);
+    ASSERT_TRUE(r.finished()) << r.message;
+    const Metrics& m = r.metrics;
     if (s == "parallel-convergence") {
-      EXPECT_EQ(p.v[1], 0.5);
-      EXPECT_LT(std::abs(p.v[11]), 1e-6);
+      EXPECT_NEAR(m.max_abs_e_y_m, 0.5, 1e-12);  // never corrected (section 3.2)
+      EXPECT_NEAR(m.final_e_y_m, -0.5, 1e-12);
+      EXPECT_LT(std::abs(m.final_e_x_m), 1e-6);  // while surge and heave converge
+      EXPECT_LT(std::abs(m.final_e_z_m), 1e-6);
       continue;
     }
-    for (int i = 0; i < 3; ++i) EXPECT_LT(p.v[i], 0.006);
-    EXPECT_LT(p.v[9], 10.0);
+    EXPECT_LT(m.max_abs_e_x_m, 0.006);
+    EXPECT_LT(m.max_abs_e_y_m, 0.006);
+    EXPECT_LT(m.max_abs_e_z_m, 0.006);
+    EXPECT_LT(m.max_thruster_force_N, 10.0);
     if (s == "paper-hp") {
-      EXPECT_LT(p.v[6], 1.0);
-      EXPECT_GT(p.v[7], 15.0);
+      EXPECT_LT(m.max_abs_e_psi_deg, 1.0);
+      EXPECT_GT(m.max_abs_phi_deg, 15.0);
     } else {
-      EXPECT_GT(p.v[6], 10.0);
-      EXPECT_LT(p.v[7], 2.0);
+      EXPECT_GT(m.max_abs_e_psi_deg, 10.0);
+      EXPECT_LT(m.max_abs_phi_deg, 2.0);
     }
   }
 }
