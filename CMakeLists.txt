@@ -9,6 +9,7 @@ option(HANDY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS
 option(HANDY_BUILD_PYTHON "Build the pybind11 module" ${PROJECT_IS_TOP_LEVEL})
 option(HANDY_WERROR "Treat warnings as errors" OFF)
 option(HANDY_ASSERTS "Keep assertions (Eigen size checks) on in optimised builds" OFF)
+option(HANDY_REQUIRE_VIEWER "Fail when the viewer page or its browser tests cannot be built (CI)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -61,6 +62,9 @@ add_executable(handy_cli ${HANDY_APP_SOURCES})
 set_target_properties(handy_cli PROPERTIES OUTPUT_NAME handy)
 target_link_libraries(handy_cli PRIVATE handy::core CLI11::CLI11 fmt::fmt yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(handy_cli PRIVATE ${HANDY_WARNINGS})
+
+# The page of `handy view` (needs Node.js; optional).
+add_subdirectory(viewer)
 
 if(HANDY_BUILD_TESTS)
   enable_testing()

@@ -14,6 +14,7 @@
   X(Matrix)               \
   X(Compare)              \
   X(Sweep)                \
+  X(View)                 \
   X(Solutions)            \
   X(Check)                \
   /* end of the command list */

@@ -26,3 +26,8 @@ foreach(src ${HANDY_TEST_SOURCES})
   add_dependencies(${name} handy_cli)
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The viewer's tests in a real headless browser (tests/viewer), when the viewer page is built.
+if(HANDY_VIEWER_BUILT)
+  add_subdirectory(viewer)
+endif()

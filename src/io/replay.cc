@@ -1,0 +1,353 @@
+#include "handy/io/replay.h"
+
+#include <fmt/format.h>
+
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "handy/io/builder.h"
+#include "handy/io/input_error.h"
+
+#include <yaml-cpp/yaml.h>
+
+namespace handy::io {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+static_assert(std::endian::native == std::endian::little,
+              "the page reads the series as little-endian typed arrays");
+
+std::string ReadWholeFile(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    throw InputError(file.string(), "", "missing (expected a file of a run or study folder)");
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (!in) throw InputError(file.string(), "", "cannot read the file");
+  return ss.str();
+}
+
+ordered_json ReadJson(const fs::path& file) {
+  const std::string text = ReadWholeFile(file);
+  try {
+    return ordered_json::parse(text);
+  } catch (const ordered_json::parse_error& e) {
+    throw InputError(file.string(), "", fmt::format("expected JSON, got a parse error: {}", e.what()));
+  }
+}
+
+/// j[key] as a string; `where` is the key as the error names it (default `key`).
+std::string JsonString(const ordered_json& j, const fs::path& file, const std::string& key,
+                       const std::string& where = "") {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_string())
+    throw InputError(file.string(), where.empty() ? key : where, "expected a string");
+  return j[key].get<std::string>();
+}
+
+/// The columns of timeseries.csv the replay needs, by name.
+struct CsvColumns {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> values;  ///< one vector per name
+};
+
+/// Reads the named columns of a CSV file of numbers (the header names them; other columns are
+/// skipped). from_chars is correctly rounded, so the doubles are those the run wrote.
+CsvColumns ReadCsvColumns(const fs::path& file, const std::vector<std::string>& wanted) {
+  const std::string text = ReadWholeFile(file);
+  size_t pos = 0;
+  const auto next_line = [&](std::string_view* line) {
+    if (pos >= text.size()) return false;
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    *line = std::string_view(text).substr(pos, end - pos);
+    if (!line->empty() && line->back() == '\r') line->remove_suffix(1);
+    pos = end + 1;
+    return true;
+  };
+  std::string_view header;
+  if (!next_line(&header) || header.empty())
+    throw InputError(file.string(), "", "expected a header line of column names, got an empty file");
+  std::map<std::string, int, std::less<>> column_of;
+  int count = 0;
+  for (size_t b = 0;; ++count) {
+    const size_t e = header.find(',', b);
+    column_of.emplace(std::string(header.substr(b, e - b)), count);
+    if (e == std::string_view::npos) break;
+    b = e + 1;
+  }
+  ++count;
+  std::vector<int> slot(static_cast<size_t>(count), -1);
+  for (size_t k = 0; k < wanted.size(); ++k) {
+    const auto it = column_of.find(wanted[k]);
+    if (it == column_of.end()) {
+      throw InputError(file.string(), "",
+                       fmt::format("expected a column '{}' in the header, got '{}'", wanted[k],
+                                   std::string(header.substr(0, 200))));
+    }
+    slot[static_cast<size_t>(it->second)] = static_cast<int>(k);
+  }
+  CsvColumns c{wanted, std::vector<std::vector<double>>(wanted.size())};
+  std::string_view line;
+  for (int line_no = 2; next_line(&line); ++line_no) {
+    if (line.empty() && pos >= text.size()) break;  // the final newline
+    int col = 0;
+    size_t b = 0;
+    for (;; ++col) {
+      const size_t e = line.find(',', b);
+      const std::string_view field = line.substr(b, e == std::string_view::npos ? e : e - b);
+      if (col < count && slot[static_cast<size_t>(col)] >= 0) {
+        double v = 0.0;
+        const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+        if (ec != std::errc() || ptr != field.data() + field.size()) {
+          const auto k = static_cast<size_t>(slot[static_cast<size_t>(col)]);
+          throw InputError(file.string(), fmt::format("line {}, column {}", line_no, wanted[k]),
+                           fmt::format("expected a number, got '{}'", std::string(field)));
+        }
+        c.values[static_cast<size_t>(slot[static_cast<size_t>(col)])].push_back(v);
+      }
+      if (e == std::string_view::npos) break;
+      b = e + 1;
+    }
+    if (col + 1 != count) {
+      throw InputError(file.string(), fmt::format("line {}", line_no),
+                       fmt::format("expected {} fields as in the header, got {}", count, col + 1));
+    }
+  }
+  if (c.values.empty() || c.values[0].empty())
+    throw InputError(file.string(), "", "expected at least one sample after the header, got none");
+  return c;
+}
+
+/// Interleaves columns [first, first + n) of `c` sample by sample.
+std::vector<double> Interleave(const CsvColumns& c, size_t first, size_t n) {
+  const size_t samples = c.values[0].size();
+  std::vector<double> out(samples * n);
+  for (size_t i = 0; i < samples; ++i)
+    for (size_t k = 0; k < n; ++k) out[i * n + k] = c.values[first + k][i];
+  return out;
+}
+
+std::string Base64Doubles(const std::vector<double>& v) {
+  return Base64(v.data(), v.size() * sizeof(double));
+}
+
+std::string Base64Floats(const std::vector<double>& v) {
+  std::vector<float> f(v.begin(), v.end());
+  return Base64(f.data(), f.size() * sizeof(float));
+}
+
+ordered_json Vec3Json(const Vector3& v) { return ordered_json::array({v.x(), v.y(), v.z()}); }
+
+/// A finite limit, or null (JSON has no infinity).
+ordered_json LimitJson(double limit) {
+  return std::isfinite(limit) ? ordered_json(limit) : ordered_json(nullptr);
+}
+
+ordered_json RunJson(const ReplayRun& r) {
+  const VehicleParams& p = r.scenario.vehicle.params;
+  ordered_json thrusters = ordered_json::array();
+  for (const Thruster& t : p.thrusters) {
+    thrusters.push_back({{"name", t.name},
+                         {"position", Vec3Json(t.position)},
+                         {"direction", Vec3Json(t.direction)},
+                         {"min", LimitJson(t.min_force)},
+                         {"max", LimitJson(t.max_force)}});
+  }
+  ordered_json j;
+  j["label"] = r.label;
+  j["folder"] = r.folder.filename().string();
+  j["scenario"] = r.scenario.name;
+  j["controller"] = r.controller;
+  j["solution"] = r.solution;
+  j["integral"] = r.los_integral;
+  j["status"] = r.status;
+  j["message"] = r.message;
+  j["samples"] = r.samples();
+  j["dt"] = r.scenario.simulation.dt;
+  j["duration"] = r.duration;
+  j["t_end"] = r.t.back();
+  j["vehicle"] = {{"name", p.name}, {"thrusters", thrusters}};
+  j["current"] = {{"speed", r.scenario.environment.current_speed},
+                  {"direction_deg", r.scenario.environment.current_direction_deg}};
+  j["series"] = {{"t", Base64Doubles(r.t)},
+                 {"pose", Base64Doubles(r.pose)},
+                 {"E", Base64Doubles(r.E)},
+                 {"E_d", Base64Doubles(r.E_d)},
+                 {"reference", Base64Doubles(r.reference)},
+                 {"error", Base64Floats(r.error)},
+                 {"thrust", Base64Floats(r.thrust)},
+                 {"saturated", Base64(r.saturated.data(), r.saturated.size())}};
+  return j;
+}
+
+}  // namespace
+
+std::string Base64(const void* data, size_t size) {
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* b = static_cast<const unsigned char*>(data);
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < size; i += 3) {
+    const uint32_t w = (uint32_t(b[i]) << 16) | (uint32_t(b[i + 1]) << 8) | b[i + 2];
+    for (int s = 18; s >= 0; s -= 6) out.push_back(kAlphabet[(w >> s) & 63]);
+  }
+  if (i < size) {
+    const bool two = i + 1 < size;
+    const uint32_t w = (uint32_t(b[i]) << 16) | (two ? uint32_t(b[i + 1]) << 8 : 0);
+    out.push_back(kAlphabet[(w >> 18) & 63]);
+    out.push_back(kAlphabet[(w >> 12) & 63]);
+    out.push_back(two ? kAlphabet[(w >> 6) & 63] : '=');
+    out.push_back('=');
+  }
+  return out;
+}
+
+ReplayRun LoadReplayRun(const fs::path& folder, const std::string& label) {
+  ReplayRun r;
+  r.label = label;
+  r.folder = folder;
+  const fs::path metrics_file = folder / "metrics.json";
+  const ordered_json metrics = ReadJson(metrics_file);
+  r.controller = JsonString(metrics, metrics_file, "controller");
+  r.solution = metrics.contains("solution") && metrics["solution"].is_string()
+                   ? metrics["solution"].get<std::string>()
+                   : "";
+  r.status = JsonString(metrics, metrics_file, "status");
+  if (metrics.contains("message") && metrics["message"].is_string())
+    r.message = metrics["message"].get<std::string>();
+
+  const fs::path scenario_file = folder / "scenario.yaml";
+  if (!fs::is_regular_file(scenario_file))
+    throw InputError(scenario_file.string(), "", "missing (expected a file of a run folder)");
+  r.scenario = LoadScenario(scenario_file.string());
+  // The LOS law picks ILOS's or ALOS's colour (handy_plots.runs.controller_key does the same).
+  const YAML::Node controller = YAML::LoadFile(scenario_file.string())["controller"];
+  if (controller && controller["integral"]) {
+    const std::string law = controller["integral"].as<std::string>();
+    if (law != "none") r.los_integral = law;
+  }
+  for (const Thruster& t : r.scenario.vehicle.params.thrusters) r.thruster_names.push_back(t.name);
+
+  // The whole reference path, from the scenario's own trajectory.
+  const std::unique_ptr<Trajectory> trajectory = BuildTrajectory(r.scenario);
+  r.duration = RunDuration(r.scenario, *trajectory);
+  const auto steps = static_cast<long>(std::ceil(r.duration / kReferenceStep - 1e-9));
+  for (long k = 0; k <= steps; ++k) {
+    const Reference ref = trajectory->Evaluate(std::min(double(k) * kReferenceStep, r.duration));
+    for (int i = 0; i < 3; ++i) r.reference.push_back(ref.eta(i));
+  }
+
+  std::vector<std::string> wanted = {"t",   "x",   "y",   "z",   "phi",     "theta", "psi",
+                                     "x_E", "y_E", "z_E", "x_d", "y_d",     "z_d",   "e_x",
+                                     "e_y", "e_z", "e_phi", "e_theta", "e_psi"};
+  const size_t first_force = wanted.size();
+  for (const std::string& n : r.thruster_names) wanted.push_back("F_" + n);
+  const CsvColumns c = ReadCsvColumns(folder / "timeseries.csv", wanted);
+  r.t = c.values[0];
+  r.pose = Interleave(c, 1, 6);
+  r.E = Interleave(c, 7, 3);
+  r.E_d = Interleave(c, 10, 3);
+  r.error = Interleave(c, 13, 6);
+  const size_t n = r.thruster_names.size();
+  r.thrust = Interleave(c, first_force, n);
+  r.saturated.resize(r.thrust.size());
+  const auto& thrusters = r.scenario.vehicle.params.thrusters;
+  for (size_t i = 0; i < r.samples(); ++i) {
+    for (size_t k = 0; k < n; ++k) {
+      // The allocator holds a saturated thruster exactly at its limit (eq. 11 with limits).
+      const double F = r.thrust[i * n + k];
+      const bool at_max = std::isfinite(thrusters[k].max_force) && F >= thrusters[k].max_force;
+      const bool at_min = std::isfinite(thrusters[k].min_force) && F <= thrusters[k].min_force;
+      r.saturated[i * n + k] = (at_max || at_min) ? 1 : 0;
+    }
+  }
+  return r;
+}
+
+Replay LoadReplay(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError(dir.string(), "", "expected a run or study folder, got no such folder");
+  Replay replay;
+  replay.source = dir;
+  if (fs::is_regular_file(dir / "comparison.json", ec)) {
+    const fs::path file = dir / "comparison.json";
+    const ordered_json j = ReadJson(file);
+    replay.kind = "study";
+    replay.title = JsonString(j, file, "study");
+    if (j.contains("description") && j["description"].is_string())
+      replay.description = j["description"].get<std::string>();
+    if (!j.contains("runs") || !j["runs"].is_array())
+      throw InputError(file.string(), "runs", "expected a list of runs");
+    for (size_t k = 0; k < j["runs"].size(); ++k) {
+      const ordered_json& run = j["runs"][k];
+      const std::string key = fmt::format("runs[{}]", k);
+      const std::string label = JsonString(run, file, "label", key + ".label");
+      if (!run.contains("folder") || !run["folder"].is_string())
+        throw InputError(file.string(), key + ".folder", "expected a string");
+      const std::string folder = run["folder"].get<std::string>();
+      if (folder.empty()) continue;  // the run could not start: nothing to show
+      replay.runs.push_back(LoadReplayRun(dir / folder, label));
+    }
+    if (replay.runs.empty())
+      throw InputError(file.string(), "runs", "expected at least one run with a folder, got none");
+  } else if (fs::is_regular_file(dir / "timeseries.csv", ec)) {
+    replay.kind = "run";
+    fs::path name = dir.filename();
+    if (name.empty()) name = dir.parent_path().filename();
+    replay.runs.push_back(LoadReplayRun(dir, name.string()));
+    replay.title = replay.runs[0].scenario.name;
+    replay.description = replay.runs[0].scenario.description;
+  } else {
+    throw InputError(dir.string(), "",
+                     "expected a run folder (timeseries.csv, metrics.json, scenario.yaml: handy "
+                     "run) or a study folder (comparison.json: handy compare), got neither");
+  }
+  return replay;
+}
+
+std::string ReplayJson(const Replay& replay) {
+  ordered_json j;
+  j["format"] = "handy-replay";
+  j["version"] = 1;
+  j["kind"] = replay.kind;
+  j["title"] = replay.title;
+  j["description"] = replay.description;
+  j["source"] = replay.source.string();
+  j["reference_step"] = kReferenceStep;
+  j["runs"] = ordered_json::array();
+  for (const ReplayRun& r : replay.runs) j["runs"].push_back(RunJson(r));
+  // "</" could end the <script> element the JSON sits in; "<\/" is the same JSON string.
+  std::string text = j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
+  std::string safe;
+  safe.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    safe.push_back(text[i]);
+    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') safe.push_back('\\');
+  }
+  return safe;
+}
+
+std::string ReplayHtml(const std::string& page_template, const Replay& replay) {
+  const size_t at = page_template.find(kReplayDataPlaceholder);
+  if (at == std::string::npos)
+    throw std::runtime_error(fmt::format("the viewer page has no data placeholder {}",
+                                         kReplayDataPlaceholder));
+  std::string html = page_template.substr(0, at);
+  html += ReplayJson(replay);
+  html += page_template.substr(at + std::string(kReplayDataPlaceholder).size());
+  return html;
+}
+
+}  // namespace handy::io
