@@ -86,8 +86,7 @@ void OpenInBrowser(const fs::path& file) {
     ::_exit(127);
   }
   int status = 0;
-  if (pid < 0 || ::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) ||
-      WEXITSTATUS(status) != 0) {
+  if (pid < 0 || ::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     PrintError(fmt::format("could not open a browser (xdg-open); open {} in one", file.string()));
   }
 }
@@ -112,8 +111,7 @@ int View(const ViewOptions& o) {
     std::string looked;
     for (const fs::path& c : candidates) looked += "\n  " + c.string();
     PrintError(
-        "the viewer page (" + std::string(kTemplateName) +
-        ") is not built; looked in:" + looked +
+        "the viewer page (" + std::string(kTemplateName) + ") is not built; looked in:" + looked +
         "\nIt is built by the CMake build when Node.js and the viewer's npm packages are present:"
         "\n  apt-get install nodejs npm   (Node.js 18 or later)"
         "\n  npm ci --prefix viewer       (three.js, uPlot, esbuild; from the repository root)"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs what handy needs on Debian 12 (as root, or with sudo). Skips apt when all is present.
+# The viewer's Node.js packages and Chromium (its browser tests): scripts/viewer_deps.sh.
 set -euo pipefail
 PACKAGES=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev
   libfmt-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev pybind11-dev python3-dev
@@ -15,3 +16,4 @@ if ((${#missing[@]})); then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+bash "$(dirname "$0")/viewer_deps.sh" --browser

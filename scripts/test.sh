@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The README's test command: installs the dependencies, builds everything (library, CLI,
-# tests, benchmarks) with Eigen's assertions on (warnings as errors with HANDY_WERROR=ON), and runs the C++
-# and Python test suites.
+# tests, benchmarks, the viewer page) with Eigen's assertions on (warnings as errors with HANDY_WERROR=ON), and runs the C++
+# and Python test suites (and the viewer's tests in headless Chromium).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/check_format.sh
 BUILD=${BUILD_DIR:-build-test}
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHANDY_ASSERTS=ON -DHANDY_WERROR=${HANDY_WERROR:-OFF} \
+  -DHANDY_REQUIRE_VIEWER=ON \
   -DPython3_EXECUTABLE=/usr/bin/python3
 cmake --build "$BUILD" -j "$(nproc)"
 ctest --test-dir "$BUILD" -j "$(nproc)" --output-on-failure

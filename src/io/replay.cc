@@ -41,7 +41,8 @@ ordered_json ReadJson(const fs::path& file) {
   try {
     return ordered_json::parse(text);
   } catch (const ordered_json::parse_error& e) {
-    throw InputError(file.string(), "", fmt::format("expected JSON, got a parse error: {}", e.what()));
+    throw InputError(file.string(), "",
+                     fmt::format("expected JSON, got a parse error: {}", e.what()));
   }
 }
 
@@ -75,7 +76,8 @@ CsvColumns ReadCsvColumns(const fs::path& file, const std::vector<std::string>& 
   };
   std::string_view header;
   if (!next_line(&header) || header.empty())
-    throw InputError(file.string(), "", "expected a header line of column names, got an empty file");
+    throw InputError(file.string(), "",
+                     "expected a header line of column names, got an empty file");
   std::map<std::string, int, std::less<>> column_of;
   int count = 0;
   for (size_t b = 0;; ++count) {
@@ -248,8 +250,8 @@ ReplayRun LoadReplayRun(const fs::path& folder, const std::string& label) {
     for (int i = 0; i < 3; ++i) r.reference.push_back(ref.eta(i));
   }
 
-  std::vector<std::string> wanted = {"t",   "x",   "y",   "z",   "phi",     "theta", "psi",
-                                     "x_E", "y_E", "z_E", "x_d", "y_d",     "z_d",   "e_x",
+  std::vector<std::string> wanted = {"t",   "x",   "y",     "z",       "phi",  "theta", "psi",
+                                     "x_E", "y_E", "z_E",   "x_d",     "y_d",  "z_d",   "e_x",
                                      "e_y", "e_z", "e_phi", "e_theta", "e_psi"};
   const size_t first_force = wanted.size();
   for (const std::string& n : r.thruster_names) wanted.push_back("F_" + n);
@@ -342,8 +344,8 @@ std::string ReplayJson(const Replay& replay) {
 std::string ReplayHtml(const std::string& page_template, const Replay& replay) {
   const size_t at = page_template.find(kReplayDataPlaceholder);
   if (at == std::string::npos)
-    throw std::runtime_error(fmt::format("the viewer page has no data placeholder {}",
-                                         kReplayDataPlaceholder));
+    throw std::runtime_error(
+        fmt::format("the viewer page has no data placeholder {}", kReplayDataPlaceholder));
   std::string html = page_template.substr(0, at);
   html += ReplayJson(replay);
   html += page_template.substr(at + std::string(kReplayDataPlaceholder).size());

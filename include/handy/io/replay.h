@@ -17,22 +17,22 @@ namespace handy::io {
 
 /// One run folder read back. Series are row-major per sample, in the units of timeseries.csv.
 struct ReplayRun {
-  std::string label;              ///< the study's label, or the run folder's name
-  std::filesystem::path folder;   ///< the run folder
-  std::string controller;         ///< metrics.json "controller" (handy, los, smc, ...)
-  std::string solution;           ///< metrics.json "solution" (roll, yaw, none, ...)
-  std::string status;             ///< metrics.json "status": finished | failed
-  std::string message;            ///< metrics.json "message": why a failed run stopped
-  std::string los_integral;       ///< scenario controller.integral of a LOS run (ilos, alos)
-  Scenario scenario;              ///< the run's resolved scenario.yaml
+  std::string label;             ///< the study's label, or the run folder's name
+  std::filesystem::path folder;  ///< the run folder
+  std::string controller;        ///< metrics.json "controller" (handy, los, smc, ...)
+  std::string solution;          ///< metrics.json "solution" (roll, yaw, none, ...)
+  std::string status;            ///< metrics.json "status": finished | failed
+  std::string message;           ///< metrics.json "message": why a failed run stopped
+  std::string los_integral;      ///< scenario controller.integral of a LOS run (ilos, alos)
+  Scenario scenario;             ///< the run's resolved scenario.yaml
   std::vector<std::string> thruster_names;
-  std::vector<double> t;          ///< [s] sample times
-  std::vector<double> pose;       ///< eta = x, y, z [m], phi, theta, psi [rad]; 6 per sample
-  std::vector<double> E;          ///< x_E, y_E, z_E [m] NED; 3 per sample
-  std::vector<double> E_d;        ///< x_d, y_d, z_d [m] NED; 3 per sample
-  std::vector<double> error;      ///< e_x, e_y, e_z [m], e_phi, e_theta, e_psi [rad]; 6 per sample
-  std::vector<double> thrust;     ///< F_<name> [N]; one per thruster per sample
-  std::vector<uint8_t> saturated; ///< 1 where a thruster sits at a finite limit; as `thrust`
+  std::vector<double> t;           ///< [s] sample times
+  std::vector<double> pose;        ///< eta = x, y, z [m], phi, theta, psi [rad]; 6 per sample
+  std::vector<double> E;           ///< x_E, y_E, z_E [m] NED; 3 per sample
+  std::vector<double> E_d;         ///< x_d, y_d, z_d [m] NED; 3 per sample
+  std::vector<double> error;       ///< e_x, e_y, e_z [m], e_phi, e_theta, e_psi [rad]; 6 per sample
+  std::vector<double> thrust;      ///< F_<name> [N]; one per thruster per sample
+  std::vector<uint8_t> saturated;  ///< 1 where a thruster sits at a finite limit; as `thrust`
   /// E_d along the whole trajectory (x, y, z [m] NED, every kReferenceStep s to the run's
   /// duration), evaluated from the scenario: a run that stopped early still shows all its path.
   std::vector<double> reference;
