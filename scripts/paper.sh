@@ -15,7 +15,7 @@ cd "$REPO"
 JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 PACKAGES="build-essential cmake ninja-build libeigen3-dev libyaml-cpp-dev libcli11-dev \
-libfmt-dev nlohmann-json3-dev python3-numpy python3-matplotlib python3-yaml"
+libfmt-dev nlohmann-json3-dev zlib1g-dev python3-numpy python3-matplotlib python3-yaml"
 
 missing=""
 for p in $PACKAGES; do

@@ -5,7 +5,7 @@ file(GLOB_RECURSE HANDY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 file(GLOB_RECURSE HANDY_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testing/*.cc)
 add_library(handy_testing STATIC ${HANDY_TEST_SUPPORT} ${CMAKE_CURRENT_SOURCE_DIR}/testing/empty.cc)
 target_include_directories(handy_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(handy_testing PUBLIC handy::core GTest::gtest yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(handy_testing PUBLIC handy::core GTest::gtest yaml-cpp fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(handy_testing PUBLIC HANDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HANDY_CLI="$<TARGET_FILE:handy_cli>")
 # GoogleTest and Eigen dominate the compile time of every test: precompile them once and reuse

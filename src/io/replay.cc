@@ -15,6 +15,7 @@
 #include "handy/io/input_error.h"
 
 #include <yaml-cpp/yaml.h>
+#include <zlib.h>
 
 namespace handy::io {
 namespace {
@@ -138,13 +139,25 @@ std::vector<double> Interleave(const CsvColumns& c, size_t first, size_t n) {
   return out;
 }
 
-std::string Base64Doubles(const std::vector<double>& v) {
-  return Base64(v.data(), v.size() * sizeof(double));
+/// A series of samples x m values as the page reads it (docs/viewer.md, "The data in the
+/// page"): column-major, byte-shuffled (byte b of every value together: the sign and exponent
+/// bytes of a smooth series repeat and compress well), deflated (zlib), base64.
+template <typename T>
+std::string PackSeries(const std::vector<double>& v, size_t m) {
+  const size_t n = m ? v.size() / m : 0, count = v.size();
+  std::vector<T> columns(count);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < m; ++k) columns[k * n + i] = static_cast<T>(v[i * m + k]);
+  std::vector<unsigned char> shuffled(count * sizeof(T));
+  const auto* bytes = reinterpret_cast<const unsigned char*>(columns.data());
+  for (size_t i = 0; i < count; ++i)
+    for (size_t b = 0; b < sizeof(T); ++b) shuffled[b * count + i] = bytes[i * sizeof(T) + b];
+  return Base64(Deflate(shuffled.data(), shuffled.size()));
 }
 
-std::string Base64Floats(const std::vector<double>& v) {
-  std::vector<float> f(v.begin(), v.end());
-  return Base64(f.data(), f.size() * sizeof(float));
+std::string PackBytes(const std::vector<uint8_t>& v, size_t m) {
+  std::vector<double> d(v.begin(), v.end());
+  return PackSeries<uint8_t>(d, m);
 }
 
 ordered_json Vec3Json(const Vector3& v) { return ordered_json::array({v.x(), v.y(), v.z()}); }
@@ -180,18 +193,33 @@ ordered_json RunJson(const ReplayRun& r) {
   j["vehicle"] = {{"name", p.name}, {"thrusters", thrusters}};
   j["current"] = {{"speed", r.scenario.environment.current_speed},
                   {"direction_deg", r.scenario.environment.current_direction_deg}};
-  j["series"] = {{"t", Base64Doubles(r.t)},
-                 {"pose", Base64Doubles(r.pose)},
-                 {"E", Base64Doubles(r.E)},
-                 {"E_d", Base64Doubles(r.E_d)},
-                 {"reference", Base64Doubles(r.reference)},
-                 {"error", Base64Floats(r.error)},
-                 {"thrust", Base64Floats(r.thrust)},
-                 {"saturated", Base64(r.saturated.data(), r.saturated.size())}};
+  const size_t k = p.thrusters.size();
+  j["series"] = {{"t", PackSeries<double>(r.t, 1)},
+                 {"pose", PackSeries<double>(r.pose, 6)},
+                 {"E", PackSeries<double>(r.E, 3)},
+                 {"E_d", PackSeries<double>(r.E_d, 3)},
+                 {"reference", PackSeries<double>(r.reference, 3)},
+                 {"error", PackSeries<float>(r.error, 6)},
+                 {"thrust", PackSeries<float>(r.thrust, k)},
+                 {"saturated", PackBytes(r.saturated, k)}};
   return j;
 }
 
 }  // namespace
+
+std::vector<unsigned char> Deflate(const void* data, size_t size) {
+  uLongf length = compressBound(static_cast<uLong>(size));
+  std::vector<unsigned char> out(length);
+  if (compress2(out.data(), &length, static_cast<const Bytef*>(data), static_cast<uLong>(size),
+                6) != Z_OK)
+    throw std::runtime_error("zlib: cannot compress the replay data");
+  out.resize(length);
+  return out;
+}
+
+std::string Base64(const std::vector<unsigned char>& bytes) {
+  return Base64(bytes.data(), bytes.size());
+}
 
 std::string Base64(const void* data, size_t size) {
   static constexpr char kAlphabet[] =

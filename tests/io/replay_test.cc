@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <zlib.h>
+
 #include "handy/io/input_error.h"
 #include "testing/cli.h"
 
@@ -46,12 +48,24 @@ std::vector<unsigned char> FromBase64(const std::string& s) {
   return out;
 }
 
+/// A packed series (base64 of zlib of byte-shuffled column-major values) back to row-major
+/// values, m per sample, as the page unpacks it.
 template <typename T>
-std::vector<T> Decode(const std::string& s) {
-  const std::vector<unsigned char> bytes = FromBase64(s);
-  std::vector<T> v(bytes.size() / sizeof(T));
-  std::memcpy(v.data(), bytes.data(), v.size() * sizeof(T));
-  return v;
+std::vector<T> Unpack(const std::string& s, size_t m, size_t samples) {
+  const std::vector<unsigned char> z = FromBase64(s);
+  std::vector<unsigned char> shuffled(samples * m * sizeof(T));
+  uLongf size = static_cast<uLongf>(shuffled.size());
+  EXPECT_EQ(uncompress(shuffled.data(), &size, z.data(), static_cast<uLong>(z.size())), Z_OK);
+  EXPECT_EQ(size, shuffled.size());
+  const size_t count = samples * m;
+  std::vector<unsigned char> bytes(shuffled.size());
+  for (size_t b = 0; b < sizeof(T); ++b)
+    for (size_t i = 0; i < count; ++i) bytes[i * sizeof(T) + b] = shuffled[b * count + i];
+  std::vector<T> columns(count), rows(count);
+  std::memcpy(columns.data(), bytes.data(), bytes.size());
+  for (size_t k = 0; k < m; ++k)
+    for (size_t i = 0; i < samples; ++i) rows[i * m + k] = columns[k * samples + i];
+  return rows;
 }
 
 /// Column `name` of a CSV file, parsed with strtod.
@@ -149,10 +163,13 @@ TEST_F(ReplayOfRuns, RunFolderPosesAreTheCsvBitForBit) {
   EXPECT_EQ(j["version"], 1);
   const auto& jr = j["runs"][0];
   EXPECT_EQ(jr["samples"], 4501);
-  const std::vector<double> pose = Decode<double>(jr["series"]["pose"].get<std::string>());
+  const std::vector<double> pose = Unpack<double>(jr["series"]["pose"].get<std::string>(), 6, 4501);
   ASSERT_EQ(pose, r.pose);
-  EXPECT_EQ(Decode<double>(jr["series"]["t"].get<std::string>()), r.t);
-  const std::vector<float> thrust = Decode<float>(jr["series"]["thrust"].get<std::string>());
+  EXPECT_EQ(Unpack<double>(jr["series"]["t"].get<std::string>(), 1, 4501), r.t);
+  EXPECT_EQ(Unpack<double>(jr["series"]["E_d"].get<std::string>(), 3, 4501), r.E_d);
+  EXPECT_EQ(Unpack<uint8_t>(jr["series"]["saturated"].get<std::string>(), 4, 4501), r.saturated);
+  const std::vector<float> thrust =
+      Unpack<float>(jr["series"]["thrust"].get<std::string>(), 4, 4501);
   ASSERT_EQ(thrust.size(), r.thrust.size());
   for (size_t i = 0; i < thrust.size(); ++i) EXPECT_EQ(thrust[i], static_cast<float>(r.thrust[i]));
   EXPECT_EQ(jr["vehicle"]["thrusters"][0]["max"], 2.0);

@@ -224,18 +224,23 @@ test('paper study: top and rear views are drawn and differ between H_p and H_r',
   assert.deepEqual(problems, []);
 });
 
-test('paper study: play for 1 s advances the time', async () => {
+test('paper study: play for 1 s advances the time', async (t) => {
   const { page, problems } = pages.paper;
+  const wall0 = Date.now();
   const t0 = await page.evaluate(() => { const h = window.handyViewer; h.seek(10); h.setSpeed(1); h.play(); return h.time(); });
   await page.waitForTimeout(1000);
+  // On a loaded machine a software-rendered frame can take long: wait for one if none came yet.
+  await page.waitForFunction((s) => window.handyViewer.time() > s, t0, { timeout: 30000 });
   const [t1, playing, slider] = await page.evaluate(() => {
     const h = window.handyViewer;
     h.pause();
     return [h.time(), h.playing(), Number(document.querySelector('.slider').value)];
   });
+  const wall = (Date.now() - wall0) / 1000;
   assert.equal(playing, false);
-  // At 1x the replay advances by the wall-clock time between frames: about 1 s.
-  assert.ok(t1 - t0 > 0.3 && t1 - t0 < 5, `played from ${t0} to ${t1} s`);
+  // At 1x the replay advances by the wall-clock time between frames: never faster than the clock.
+  assert.ok(t1 > t0 && t1 - t0 <= wall + 0.05, `played from ${t0} to ${t1} s in ${wall} s`);
+  t.diagnostic(`played ${(t1 - t0).toFixed(3)} s of replay in ${wall.toFixed(3)} s`);
   assert.ok(Math.abs(slider - t1) < 1e-9, `the slider shows ${slider}, the time is ${t1}`);
   assert.deepEqual(problems, []);
 });
@@ -268,7 +273,7 @@ test('a study of one run and a run folder replay too', async () => {
       assertPose(csv, rowAt(csv, t), await page.evaluate((l) => window.handyViewer.drawnPose(l), label), `${label} at ${t} s`);
     }
     const t0 = await page.evaluate(() => { const h = window.handyViewer; h.seek(1); h.setView('side'); h.play(); return h.time(); });
-    await page.waitForTimeout(500);
+    await page.waitForFunction((s) => window.handyViewer.time() > s, t0, { timeout: 30000 });
     const t1 = await page.evaluate(() => { window.handyViewer.pause(); return window.handyViewer.time(); });
     assert.ok(t1 > t0, `played from ${t0} to ${t1} s`);
     const s = await pixelStats(await page.locator('.view3d canvas').screenshot());

@@ -3,20 +3,44 @@
 // and t stay float64, so the page draws exactly the poses of timeseries.csv.
 import { controllerKey, colorFor } from './colors.js';
 
-function decode(base64, Type) {
-  let bytes;
-  if (typeof Uint8Array.fromBase64 === 'function') {
-    bytes = Uint8Array.fromBase64(base64); // native (Chromium 140+, Firefox 133+, Safari 18.2+)
-  } else {
-    const text = atob(base64);
-    bytes = new Uint8Array(text.length);
-    for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i);
+function fromBase64(base64) {
+  if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(base64); // native
+  const text = atob(base64);
+  const bytes = new Uint8Array(text.length);
+  for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i);
+  return bytes;
+}
+
+/** Inflates zlib data with the browser's own DecompressionStream. */
+async function inflate(bytes) {
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate'));
+  return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+/**
+ * A series as src/io/replay.cc packs it (docs/viewer.md, "The data in the page"): base64 of
+ * deflated, byte-shuffled, column-major values of m components; returned row-major (m per
+ * sample) as a typed array of `Type`.
+ */
+async function unpack(base64, Type, m) {
+  const shuffled = await inflate(fromBase64(base64));
+  const size = Type.BYTES_PER_ELEMENT;
+  const count = shuffled.length / size;
+  const bytes = new Uint8Array(shuffled.length);
+  for (let b = 0; b < size; b++) {
+    const plane = b * count;
+    for (let i = 0; i < count; i++) bytes[i * size + b] = shuffled[plane + i];
   }
-  return new Type(bytes.buffer, bytes.byteOffset, bytes.byteLength / Type.BYTES_PER_ELEMENT);
+  const columns = new Type(bytes.buffer);
+  if (m <= 1) return columns;
+  const n = count / m;
+  const rows = new Type(count);
+  for (let k = 0; k < m; k++) for (let i = 0; i < n; i++) rows[i * m + k] = columns[k * n + i];
+  return rows;
 }
 
 /** Reads and decodes the page's data; throws with a message when it is missing or malformed. */
-export function loadReplay() {
+export async function loadReplay() {
   const element = document.getElementById('handy-replay-data');
   if (!element) throw new Error('this page has no replay data (write it with handy view)');
   const data = JSON.parse(element.textContent);
@@ -27,14 +51,10 @@ export function loadReplay() {
     const s = run.series;
     const n = run.samples;
     const k = run.vehicle.thrusters.length;
-    run.t = decode(s.t, Float64Array);
-    run.pose = decode(s.pose, Float64Array);
-    run.E = decode(s.E, Float64Array);
-    run.E_d = decode(s.E_d, Float64Array);
-    run.reference = decode(s.reference, Float64Array);
-    run.error = decode(s.error, Float32Array);
-    run.thrust = decode(s.thrust, Float32Array);
-    run.saturated = decode(s.saturated, Uint8Array);
+    [run.t, run.pose, run.E, run.E_d, run.reference, run.error, run.thrust, run.saturated] = await Promise.all([
+      unpack(s.t, Float64Array, 1), unpack(s.pose, Float64Array, 6), unpack(s.E, Float64Array, 3),
+      unpack(s.E_d, Float64Array, 3), unpack(s.reference, Float64Array, 3), unpack(s.error, Float32Array, 6),
+      unpack(s.thrust, Float32Array, k), unpack(s.saturated, Uint8Array, k)]);
     delete run.series;
     const sizes = [run.t.length, run.pose.length / 6, run.E.length / 3, run.E_d.length / 3,
       run.error.length / 6, k ? run.thrust.length / k : n, k ? run.saturated.length / k : n];

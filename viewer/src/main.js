@@ -30,9 +30,9 @@ function fmt(v, digits) {
   return Number.isFinite(v) ? v.toFixed(digits) : String(v);
 }
 
-function start() {
+async function start() {
   const t0 = performance.now();
-  const data = loadReplay();
+  const data = await loadReplay();
   document.title = `handy replay: ${data.title}`;
   const app = document.getElementById('app');
   const view3d = el('div', { class: 'view3d' });
@@ -158,7 +158,7 @@ function start() {
   // --- playback: replay time advances by the wall-clock time between frames times the speed ---
   function frame(now) {
     if (state.playing) {
-      const t = state.t + ((now - state.last) / 1000) * state.speed;
+      const t = state.t + (Math.max(0, now - state.last) / 1000) * state.speed;
       state.last = now;
       showTime(t);
       if (state.t >= data.tEnd) setPlaying(false);
@@ -195,10 +195,8 @@ function start() {
   requestAnimationFrame(frame);
 }
 
-try {
-  start();
-} catch (e) {
+start().catch((e) => {
   console.error(`handy replay: ${e.message}`);
   document.getElementById('app').textContent = `handy replay: ${e.message}`;
   window.handyViewer = { ready: false, error: String(e.message) };
-}
+});

@@ -62,8 +62,9 @@ Replay LoadReplay(const std::filesystem::path& dir);
 ReplayRun LoadReplayRun(const std::filesystem::path& folder, const std::string& label);
 
 /// The replay as the JSON the page reads (docs/viewer.md, "The data in the page"): metadata
-/// as JSON, series as base64 of little-endian Float64Array (poses, E, E_d, t), Float32Array
-/// (errors, thrust) and Uint8Array (saturation). Safe inside an HTML <script> element.
+/// as JSON; each series column-major, byte-shuffled, deflated and base64, of little-endian
+/// float64 (t, poses, E, E_d, reference), float32 (errors, thrust) or uint8 (saturation).
+/// Safe inside an HTML <script> element.
 std::string ReplayJson(const Replay& replay);
 
 /// The placeholder of the viewer's page template that ReplayHtml replaces with ReplayJson.
@@ -75,5 +76,9 @@ std::string ReplayHtml(const std::string& page_template, const Replay& replay);
 
 /// Base64 (RFC 4648, with padding) of `size` bytes.
 std::string Base64(const void* data, size_t size);
+std::string Base64(const std::vector<unsigned char>& bytes);
+
+/// zlib's compress2 (RFC 1950, what the browser's DecompressionStream("deflate") reads).
+std::vector<unsigned char> Deflate(const void* data, size_t size);
 
 }  // namespace handy::io
