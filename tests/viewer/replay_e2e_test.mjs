@@ -12,6 +12,7 @@ import { createRequire } from 'node:module';
 import { mkdtempSync, mkdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
+import { CHROMIUM_FLAGS } from './chromium_flags.mjs';
 
 const require = createRequire(new URL('../../viewer/package.json', import.meta.url));
 const { chromium } = require('playwright-core');
@@ -21,19 +22,6 @@ const HANDY = process.env.HANDY_CLI || join(SOURCE, 'build-test/handy');
 const CHROMIUM = process.env.HANDY_CHROMIUM || '/usr/bin/chromium';
 const OUT = process.env.HANDY_TEST_OUT || join(SOURCE, 'build-test/tests/viewer/output');
 
-// Headless Chromium as root on a machine without a GPU or network: no sandbox (root), WebGL by
-// SwiftShader through ANGLE (the software renderer; --enable-unsafe-swiftshader allows it for
-// WebGL), and none of the background connections the closed network would refuse.
-export const CHROMIUM_FLAGS = [
-  '--no-sandbox',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--disable-quic',
-  '--no-first-run',
-];
 const T_TURN = 44.8; // [s] the first turn (H_p rolls into it, H_r crabs)
 const TOLERANCE = 1e-9;
 

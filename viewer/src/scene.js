@@ -158,6 +158,7 @@ export class ReplayScene {
     this.container = container;
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xd6e4ec);
+    this.scene.fog = new THREE.Fog(0xd6e4ec, 25, 90); // water: far things fade
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 2000);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.enableDamping = false;
@@ -217,7 +218,7 @@ export class ReplayScene {
   addEnvironment() {
     const { lo, hi } = this.bounds;
     const o = this.origin;
-    const margin = 4;
+    const margin = 15; // the seabed reaches past the views' horizon
     const sizeN = hi[0] - lo[0] + 2 * margin;
     const sizeE = hi[1] - lo[1] + 2 * margin;
     const side = Math.ceil(Math.max(sizeN, sizeE));
@@ -337,7 +338,7 @@ export class ReplayScene {
       const { lo, hi } = this.bounds;
       const span = Math.max(hi[0] - lo[0], hi[1] - lo[1], 4);
       target.set(0, -(hi[2]) / 2, 0);
-      offset = toThree(-0.9 * span, -0.55 * span, -0.75 * span);
+      offset = toThree(-0.75 * span, -0.45 * span, -0.6 * span);
     } else if (view === 'top') {
       offset = toThree(-1e-3 * d, 0, -2.2 * d); // from above, north up, east right
     } else if (view === 'side') {
