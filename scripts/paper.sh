@@ -6,7 +6,10 @@
 # Installs the build and plotting packages when one is missing (apt-get, Debian 12), builds
 # handy in build/ (Release), runs the paper study (H_p, H_r, LOS, SMC, no H on the seabed
 # scan), the same under a constant current, and the parallel-convergence study (Fig. 6), and prints the folder that holds each
-# comparison table (comparison.md, comparison.json) and the figures (figures/*.png, *.pdf).
+# comparison table (comparison.md, comparison.json) and the figures (figures/*.png, *.pdf),
+# and the 3-D replay of the paper study (handy view: out/paper/replay.html; it needs Node.js
+# and the viewer's npm packages, which scripts/viewer_deps.sh installs; without them the rest
+# still runs).
 # Environment: JOBS (parallel runs and build jobs, default: the number of CPUs).
 set -eu
 
@@ -36,11 +39,22 @@ else
   echo "== every package is installed"
 fi
 
+viewer=1
+echo "== the viewer's packages (Node.js, npm ci --prefix viewer)"
+if ! bash scripts/viewer_deps.sh; then
+  viewer=0
+  echo "paper.sh: the viewer's packages could not be installed; no 3-D replay" >&2
+fi
+
 echo "== building handy in build/"
 # Only the program: the test suite (GoogleTest) and benchmarks are not needed here.
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHANDY_BUILD_TESTS=OFF \
   -DHANDY_BUILD_BENCHMARKS=OFF -DHANDY_BUILD_PYTHON=OFF
 ninja -C build -j "$JOBS" handy_cli
+if [ $viewer = 1 ] && ! ninja -C build -j "$JOBS" handy_viewer; then
+  viewer=0
+  echo "paper.sh: the viewer page could not be built; no 3-D replay" >&2
+fi
 
 status=0
 run_study() {
@@ -53,6 +67,10 @@ run_study() {
 run_study studies/paper.yaml out/paper
 run_study studies/paper-current.yaml out/paper-current
 run_study studies/parallel-convergence.yaml out/parallel-convergence
+if [ $viewer = 1 ]; then
+  echo "== handy view out/paper"
+  ./build/handy view out/paper --out out/paper/replay.html || viewer=0
+fi
 
 echo
 echo "The paper's comparison (table and figures): $REPO/out/paper"
@@ -60,4 +78,7 @@ echo "  table:   $REPO/out/paper/comparison.md"
 echo "  figures: $REPO/out/paper/figures/"
 echo "The same under a 0.05 m/s current at 45 deg: $REPO/out/paper-current"
 echo "Parallel convergence (Fig. 6): $REPO/out/parallel-convergence"
+if [ $viewer = 1 ]; then
+  echo "The 3-D replay of the paper study (open it in a browser): $REPO/out/paper/replay.html"
+fi
 exit $status

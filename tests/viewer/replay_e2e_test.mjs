@@ -212,6 +212,37 @@ test('paper study: top and rear views are drawn and differ between H_p and H_r',
   assert.deepEqual(problems, []);
 });
 
+test('paper study: NED the right way up; top view north up, east right; rear view looks ahead', async () => {
+  const { page, problems } = pages.paper;
+  const at = async (view) => page.evaluate(([v, t]) => {
+    const h = window.handyViewer;
+    h.follow('H_p');
+    h.seek(t);
+    h.setView(v);
+    const p = h.drawnPose('H_p');
+    return {
+      p,
+      here: h.project(p.x, p.y, p.z),
+      deeper: h.project(p.x, p.y, p.z + 0.5),
+      north: h.project(p.x + 0.5, p.y, p.z),
+      east: h.project(p.x, p.y + 0.5, p.z),
+      ahead: h.project(p.x + 3 * Math.cos(p.psi), p.y + 3 * Math.sin(p.psi), p.z),
+      starboard: h.project(p.x - 0.5 * Math.sin(p.psi), p.y + 0.5 * Math.cos(p.psi), p.z),
+    };
+  }, [view, T_TURN]);
+  for (const view of ['side', 'rear', 'path']) {
+    const s = await at(view);
+    assert.ok(s.deeper.y > s.here.y + 1, `${view} view: deeper is not lower on the screen: ${JSON.stringify(s)}`);
+  }
+  const top = await at('top');
+  assert.ok(top.north.y < top.here.y - 5 && Math.abs(top.north.x - top.here.x) < 2, `top view: north is not up: ${JSON.stringify(top)}`);
+  assert.ok(top.east.x > top.here.x + 5 && Math.abs(top.east.y - top.here.y) < 2, `top view: east is not right: ${JSON.stringify(top)}`);
+  const rear = await at('rear');
+  assert.ok(rear.starboard.x > rear.here.x + 5, `rear view: starboard is not right: ${JSON.stringify(rear)}`);
+  assert.ok(Math.abs(rear.ahead.x - rear.here.x) < 3, `rear view: not looking along the heading: ${JSON.stringify(rear)}`);
+  assert.deepEqual(problems, []);
+});
+
 test('paper study: play for 1 s advances the time', async (t) => {
   const { page, problems } = pages.paper;
   const wall0 = Date.now();

@@ -190,6 +190,8 @@ async function start() {
     showOnly: (label) => data.runs.forEach((r, i) => setVisible(i, r.label === label)),
     /** The pose the scene draws for a run now: x, y, z [m], phi, theta, psi [rad] (NED). */
     drawnPose: (label) => scene.drawnPose(scene.actors[data.runs.findIndex((r) => r.label === label)]),
+    /** Where the NED point (x, y, z) [m] is drawn on the canvas [px from its top left]. */
+    project: (x, y, z) => scene.project(x, y, z),
     render: () => scene.render(),
   };
   requestAnimationFrame(frame);

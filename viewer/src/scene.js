@@ -1,7 +1,8 @@
 // The 3-D scene of the replay (three.js). Everything is placed in NED (x north, y east, z down:
-// docs/viewer.md, "The scene") inside one group whose matrix turns NED into three.js's y-up
-// frame, so depth points down on the screen and each vehicle is posed with its logged eta:
-// position (x, y, z) and attitude J1 = Rz(psi) Ry(theta) Rx(phi) (paper eq. 2, ZYX).
+// docs/viewer.md, "What the page shows") inside one group whose matrix turns NED into
+// three.js's y-up frame, so depth points down on the screen and each vehicle is posed with its
+// logged eta: position (x, y, z) and attitude J1 = Rz(psi) Ry(theta) Rx(phi) (paper eq. 2, ZYX;
+// docs/conventions.md section 1).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { sampleAt, scaleSetters } from './data.js';
@@ -368,6 +369,16 @@ export class ReplayScene {
       x: position.x + o[0], y: position.y + o[1], z: position.z + o[2],
       phi: euler.x, theta: euler.y, psi: euler.z,
     };
+  }
+
+  /** Where the NED point (x, y, z) [m] is drawn on the canvas: {x, y} [px from top left]. */
+  project(x, y, z) {
+    this.ned.updateMatrixWorld(true);
+    this.camera.updateMatrixWorld(true);
+    const o = this.origin;
+    const p = this.ned.localToWorld(new THREE.Vector3(x - o[0], y - o[1], z - o[2])).project(this.camera);
+    const canvas = this.renderer.domElement;
+    return { x: ((p.x + 1) / 2) * canvas.clientWidth, y: ((1 - p.y) / 2) * canvas.clientHeight };
   }
 
   render() {
