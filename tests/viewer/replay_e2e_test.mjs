@@ -200,13 +200,14 @@ test('paper study: top and rear views are drawn and differ between H_p and H_r',
     const d = await pixelStats(shots[`${view}-H_p`], shots[`${view}-H_r`]);
     assert.ok(d.differ > 0.005, `${view} views of H_p and H_r do not differ: ${JSON.stringify(d)}`);
   }
-  // The whole page with every run, for the README (docs/viewer.md).
+  // The whole page, H_p and H_r from above in the turn as in Fig. 7, for the README
+  // (docs/viewer-paper.png is this picture, reduced).
   await page.evaluate((t) => {
     const h = window.handyViewer;
-    for (const l of h.runs()) h.setVisible(l, true);
+    for (const l of h.runs()) h.setVisible(l, l === 'H_p' || l === 'H_r');
     h.follow('H_p');
     h.seek(t);
-    h.setView('rear');
+    h.setView('top');
   }, T_TURN);
   writeFileSync(join(OUT, 'paper-replay.png'), await page.screenshot());
   assert.deepEqual(problems, []);
