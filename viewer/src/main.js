@@ -85,7 +85,8 @@ async function start() {
     + (data.runs.some((r) => r.current.speed > 0) ? ' Current: blue arrows.' : ''));
   const plotBox = el('div', { class: 'plots' });
   side.append(title, description, legend, readout, key, plotBox);
-  const plots = new TimePlots(plotBox, data, (t) => seek(t));
+  // The plots are built after the scene's first frame (below), so that the scene shows at once.
+  let plots = { setTime() {}, setVisible() {}, resize() {} };
 
   function updateReadout() {
     const a = scene.followed;
@@ -170,6 +171,10 @@ async function start() {
   showTime(data.tStart);
   setView('path');
   const firstDrawMs = performance.now();
+  await new Promise((resolve) => requestAnimationFrame(resolve));
+  plots = new TimePlots(plotBox, data, (t) => seek(t));
+  data.runs.forEach((r, i) => plots.setVisible(i, boxes[i].checked));
+  plots.setTime(state.t);
 
   window.handyViewer = {
     ready: true,
