@@ -32,6 +32,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)  # handy view compresses the replay data (src/io/replay.cc)
+# Boost.Math, header-only: Gauss-Legendre quadrature and TOMS 748 root finding of the eased turns.
+find_package(Boost 1.71 REQUIRED)
 
 if(HANDY_ASSERTS)
   add_compile_options(-UNDEBUG)
@@ -53,7 +55,7 @@ add_library(handy::core ALIAS handy_core)
 target_include_directories(handy_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(handy_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(handy_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers yaml-cpp fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(handy_core PRIVATE ${HANDY_WARNINGS})
 target_compile_features(handy_core PUBLIC cxx_std_20)
 

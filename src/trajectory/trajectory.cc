@@ -8,34 +8,75 @@
 
 namespace handy {
 
-Path::Path(std::vector<PathSegment> segments) : segments_(std::move(segments)) {
-  length_ = 0.0;
-  for (auto& s : segments_) {
-    s.s_begin = length_;
-    s.cos_heading = std::cos(s.heading);
-    s.sin_heading = std::sin(s.heading);
-    length_ += s.length;
+namespace {
+
+/// Fills what a segment caches: cos and sin of its heading, an easement's knots.
+void Prepare(PathSegment* s) {
+  s->cos_heading = std::cos(s->heading);
+  s->sin_heading = std::sin(s->heading);
+  if (s->easement) {
+    if (!(s->length > 0.0) || !std::isfinite(s->length)) {
+      throw ConfigError("trajectory", "an easement needs a finite length > 0 [m]");
+    }
+    s->knots = ComputeEasementKnots(s->Shape());
   }
 }
 
-PathSegment Path::Next(const PathSegment& prev_in, double curvature, double length) {
+/// The segment that continues from prev's end (position and heading).
+PathSegment ContinueFrom(const PathSegment& prev_in) {
   PathSegment prev = prev_in;
-  prev.cos_heading = std::cos(prev.heading);
-  prev.sin_heading = std::sin(prev.heading);
-  const PathPoint end = SegmentPoint(prev, prev.length, 0);
+  Prepare(&prev);
+  const PathPoint end = Path::SegmentPoint(prev, prev.length, 0);
   PathSegment s;
   s.start = end.position;
   s.heading = end.heading;
   s.cos_heading = end.tangent.x();
   s.sin_heading = end.tangent.y();
+  return s;
+}
+
+}  // namespace
+
+Path::Path(std::vector<PathSegment> segments) : segments_(std::move(segments)) {
+  length_ = 0.0;
+  for (auto& s : segments_) {
+    s.s_begin = length_;
+    Prepare(&s);
+    length_ += s.length;
+  }
+}
+
+PathSegment Path::Next(const PathSegment& prev, double curvature, double length) {
+  PathSegment s = ContinueFrom(prev);
   s.curvature = curvature;
   s.length = length;
+  return s;
+}
+
+PathSegment Path::NextEasement(const PathSegment& prev, double end_curvature, double length) {
+  PathSegment s = ContinueFrom(prev);
+  s.easement = true;
+  s.curvature = prev.EndCurvature();
+  s.end_curvature = end_curvature;
+  s.length = length;
+  Prepare(&s);
   return s;
 }
 
 PathPoint Path::SegmentPoint(const PathSegment& seg, double ls, int index) noexcept {
   PathPoint p;
   p.segment = index;
+  if (seg.easement) {
+    // sin^2 easement (trajectory/easement.h): heading, curvature and its rate in closed form,
+    // the position by quadrature from the nearest knot below.
+    const EasementShape e = seg.Shape();
+    p.curvature = e.Curvature(ls);
+    p.curvature_rate = e.CurvatureRate(ls);
+    p.heading = e.Heading(ls);
+    p.tangent = Vector2(std::cos(p.heading), std::sin(p.heading));
+    p.position = seg.start + EasementDisplacement(e, seg.knots, ls);
+    return p;
+  }
   p.curvature = seg.curvature;
   p.heading = seg.heading + seg.curvature * ls;
   const Vector2 t0(seg.cos_heading, seg.sin_heading);
@@ -61,6 +102,7 @@ PathPoint Path::At(double s) const noexcept {
     PathPoint end = SegmentPoint(segments_.back(), segments_.back().length, last);
     end.position += (s - length_) * end.tangent;
     end.curvature = 0.0;
+    end.curvature_rate = 0.0;
     return end;
   }
   for (size_t i = 0; i < segments_.size(); ++i) {
@@ -83,6 +125,41 @@ int Path::SegmentIndexAt(double s) const noexcept {
   return n > 0 ? n - 1 : 0;
 }
 
+namespace {
+
+/// Local station of the point of an easement closest to p, in [0, length]: the nearest of the
+/// knots, then Newton's method on g(s) = (p - p(s)) . t(s), g'(s) = -1 + kappa(s) (p - p(s)) . n(s)
+/// (n the starboard normal), clamped to the easement.
+double ProjectOntoEasement(const PathSegment& seg, const Vector2& p) noexcept {
+  const double h = seg.length / kEasementKnots;
+  int nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= kEasementKnots; ++k) {
+    const double d = (seg.start + seg.knots[static_cast<size_t>(k)] - p).squaredNorm();
+    if (d < best) {
+      best = d;
+      nearest = k;
+    }
+  }
+  double ls = nearest == kEasementKnots ? seg.length : nearest * h;
+  for (int it = 0; it < 20; ++it) {
+    const PathPoint pp = Path::SegmentPoint(seg, ls, 0);
+    const Vector2 d = p - pp.position;
+    const Vector2 n(-pp.tangent.y(), pp.tangent.x());
+    const double g = d.dot(pp.tangent);
+    double dg = -1.0 + pp.curvature * d.dot(n);
+    if (dg > -0.1) dg = -0.1;  // beyond the centre of curvature: keep stepping along g
+    double next = ls - g / dg;
+    next = next < 0.0 ? 0.0 : (next > seg.length ? seg.length : next);
+    const double step = next - ls;
+    ls = next;
+    if (std::abs(step) < 1e-14 * (1.0 + seg.length)) break;
+  }
+  return ls;
+}
+
+}  // namespace
+
 PathProjection Path::ProjectOntoSegment(int index, const Vector2& p, bool open_end) const noexcept {
   PathProjection r;
   if (segments_.empty()) return r;
@@ -90,7 +167,9 @@ PathProjection Path::ProjectOntoSegment(int index, const Vector2& p, bool open_e
   index = index < 0 ? 0 : (index > last ? last : index);
   const PathSegment& seg = segments_[static_cast<size_t>(index)];
   double ls;  // local station of the unclamped projection
-  if (seg.curvature == 0.0) {
+  if (seg.easement) {
+    ls = ProjectOntoEasement(seg, p);
+  } else if (seg.curvature == 0.0) {
     ls = (p - seg.start).dot(Vector2(std::cos(seg.heading), std::sin(seg.heading)));
   } else {
     // Centre c = p0 + n(psi0)/kappa; the point at heading psi is c - n(psi)/kappa, so the
@@ -115,7 +194,7 @@ PathProjection Path::ProjectOntoSegment(int index, const Vector2& p, bool open_e
   r.station = seg.s_begin + ls;
   r.point = pp.position;
   r.heading = pp.heading;
-  r.curvature = seg.curvature;
+  r.curvature = pp.curvature;
   const Vector2 diff = p - pp.position;
   // along x_e = d·t, cross y_e = d·n with n the starboard normal (baselines.md section 0).
   r.along_track = diff.x() * std::cos(pp.heading) + diff.y() * std::sin(pp.heading);
@@ -214,9 +293,11 @@ Reference PathTrajectory::Evaluate(double t) const noexcept {
   r.segment = p.segment;
   r.eta << p.position.x(), p.position.y(), depth_, 0.0, 0.0, p.heading;
   r.eta_dot << sd * c, sd * sn, 0.0, 0.0, 0.0, p.curvature * sd;
-  // p_ddot = t sigma_ddot + kappa n sigma_dot^2, psi_ddot = kappa sigma_ddot (within a segment).
+  // p_ddot = t sigma_ddot + kappa n sigma_dot^2, psi_ddot = kappa sigma_ddot + kappa' sigma_dot^2
+  // (kappa' = dkappa/ds: zero on lines and arcs, where a junction's jump is dropped).
   const double k2 = p.curvature * sd * sd;
   r.eta_ddot << sdd * c - k2 * sn, sdd * sn + k2 * c, 0.0, 0.0, 0.0, p.curvature * sdd;
+  if (p.curvature_rate != 0.0) r.eta_ddot(5) += p.curvature_rate * sd * sd;
   return r;
 }
 
@@ -228,6 +309,9 @@ std::unique_ptr<PathTrajectory> MakeSeabedScan(const SeabedScanParams& p) {
     throw ConfigError("trajectory.turn_radius", "expected a positive radius [m]");
   if (!p.start.allFinite()) throw ConfigError("trajectory.start", "expected finite coordinates");
   if (!std::isfinite(p.heading)) throw ConfigError("trajectory.heading", "expected a finite angle");
+  const bool eased = p.junctions == Junctions::kEased;
+  EasedTurn turn;
+  if (eased) turn = SolveEasedTurn(2.0 * p.turn_radius, p.easement_length);
   std::vector<PathSegment> segs;
   PathSegment rail;
   rail.start = p.start;
@@ -236,7 +320,14 @@ std::unique_ptr<PathTrajectory> MakeSeabedScan(const SeabedScanParams& p) {
   segs.push_back(rail);
   double sign = p.first_turn_starboard ? 1.0 : -1.0;
   for (int i = 1; i < p.rails; ++i) {
-    segs.push_back(Path::Next(segs.back(), sign / p.turn_radius, kPi * p.turn_radius));
+    if (eased) {  // easement, arc (none when the easements meet), easement
+      const double kappa = sign * turn.peak_curvature;
+      segs.push_back(Path::NextEasement(segs.back(), kappa, turn.easement_length));
+      if (turn.arc_length > 0.0) segs.push_back(Path::Next(segs.back(), kappa, turn.arc_length));
+      segs.push_back(Path::NextEasement(segs.back(), 0.0, turn.easement_length));
+    } else {
+      segs.push_back(Path::Next(segs.back(), sign / p.turn_radius, kPi * p.turn_radius));
+    }
     segs.push_back(Path::Next(segs.back(), 0.0, p.rail_length));
     sign = -sign;  // alternate turns: a lawnmower
   }

@@ -1,18 +1,22 @@
 // Reference trajectories eta_d(t) with first and second derivatives in closed form.
 //
-// A PathTrajectory moves a point along a horizontal path made of straight lines and circular
-// arcs at a constant depth, with yaw tangent to the path and unwrapped (continuous), roll and
-// pitch references zero. The seabed-scanning task of paper section 2.1 (rails joined by
-// semicircular turns) and a straight line are built from it. At a rail/turn junction the
-// yaw-rate reference jumps (its derivative, an impulse, is dropped: docs/conventions.md
-// section 4). After the end, a constant-speed reference carries on straight along the final
-// tangent; one with stop ramps holds the final pose.
+// A PathTrajectory moves a point along a horizontal path made of straight lines, circular
+// arcs and sin^2 easements (trajectory/easement.h) at a constant depth, with yaw tangent to the
+// path and unwrapped (continuous), roll and pitch references zero. The seabed-scanning task of
+// paper section 2.1 and a straight line are built from it. With semicircular turns (the
+// default, `Junctions::kArc`) the yaw-rate reference jumps at each rail/turn junction (its
+// derivative, an impulse, is dropped: docs/conventions.md
+// section 4); with eased turns (`Junctions::kEased`) curvature and
+// curvature rate are continuous, and so are yaw rate and yaw acceleration. After the end, a
+// constant-speed reference carries on straight along the final tangent; one with stop ramps
+// holds the final pose.
 #pragma once
 
 #include <memory>
 #include <vector>
 
 #include "handy/common/types.h"
+#include "handy/trajectory/easement.h"
 
 namespace handy {
 
@@ -34,23 +38,37 @@ class Trajectory {
   virtual double duration() const noexcept = 0;
 };
 
-/// A straight line (curvature 0) or a circular arc (curvature ±1/R, > 0 turns to starboard,
-/// i.e. positive yaw rate), starting at `start` with heading `heading` [rad, from north to east].
+/// A straight line (curvature 0), a circular arc (curvature ±1/R, > 0 turns to starboard,
+/// i.e. positive yaw rate) or an easement (curvature from `curvature` to `end_curvature` as
+/// sin^2, trajectory/easement.h), starting at `start` with heading `heading` [rad, from north to
+/// east].
 struct PathSegment {
   Vector2 start = Vector2::Zero();
   double heading = 0.0;
-  double curvature = 0.0;                       ///< [1/m]
+  double curvature = 0.0;                       ///< [1/m] (an easement's: at its start)
   double length = 0.0;                          ///< [m]
   double s_begin = 0.0;                         ///< [m] arc length at the segment's start
   double cos_heading = 1.0, sin_heading = 0.0;  ///< of `heading`; Path's constructor fills them
+  bool easement = false;                        ///< an easement rather than a line or an arc
+  double end_curvature = 0.0;                   ///< [1/m] an easement's curvature at its end
+  /// An easement's quadrature knots (trajectory/easement.h); Path's constructor fills them.
+  EasementKnots knots = ZeroEasementKnots();
+
+  /// The easement's shape (meaningful when `easement`).
+  EasementShape Shape() const noexcept { return {heading, curvature, end_curvature, length}; }
+  /// [1/m] curvature at the segment's end.
+  double EndCurvature() const noexcept { return easement ? end_curvature : curvature; }
+  /// Whether any part of the segment turns (an arc or an easement).
+  bool Turns() const noexcept { return easement || curvature != 0.0; }
 };
 
-/// A point of the path: position, tangent heading and curvature.
+/// A point of the path: position, tangent heading, curvature and its rate.
 struct PathPoint {
   Vector2 position = Vector2::Zero();
   double heading = 0.0;
   Vector2 tangent = Vector2::UnitX();  ///< [cos(heading), sin(heading)]
-  double curvature = 0.0;
+  double curvature = 0.0;              ///< [1/m]
+  double curvature_rate = 0.0;         ///< [1/m^2] dkappa/ds (non-zero only in easements)
   int segment = 0;
 };
 
@@ -79,6 +97,9 @@ class Path {
 
   /// Appends a segment that continues from the current end (tangent continuous).
   static PathSegment Next(const PathSegment& prev, double curvature, double length);
+  /// Appends an easement from prev's end curvature to `end_curvature` over `length` (tangent
+  /// and curvature continuous).
+  static PathSegment NextEasement(const PathSegment& prev, double end_curvature, double length);
   /// Point at local arc length `local_s` of `seg` (uses seg's cached cos/sin of its heading).
   static PathPoint SegmentPoint(const PathSegment& seg, double local_s, int index) noexcept;
 
@@ -87,7 +108,8 @@ class Path {
   /// Projection of p onto segment `index`, clamped to the segment; when `open_end` the
   /// projection may run past the segment's end (a final straight line extends straight on, as
   /// At() does). Lines: orthogonal projection; arcs: p_p = c + R (p - c)/|p - c| (baselines.md
-  /// section 1.1), at the centre itself the arc's midpoint.
+  /// section 1.1), at the centre itself the arc's midpoint; easements: Newton's method on
+  /// (p - p(s)) . t(s) = 0 from the nearest quadrature knot.
   PathProjection ProjectOntoSegment(int index, const Vector2& p,
                                     bool open_end = false) const noexcept;
   /// Closest-point projection of p onto the segment containing `station_hint` and its two
@@ -127,11 +149,21 @@ class PathTrajectory final : public Trajectory {
   double duration_;
 };
 
-/// Seabed scanning (paper section 2.1, Fig. 4; docs/conventions.md section 4).
+/// How the rails of a seabed scan meet their turns.
+enum class Junctions {
+  kArc,    ///< semicircles of turn_radius: the curvature jumps from 0 to 1/R (the paper's turns)
+  kEased,  ///< easement, arc, easement (EasedTurn): curvature and its rate continuous
+};
+
+/// Seabed scanning (paper section 2.1, Fig. 4; docs/conventions.md section 4). Eased junctions keep
+/// the rails, their spacing (2 turn_radius) and the speed; each turn solves its own peak curvature
+/// (SolveEasedTurn) and is longer than the semicircle, so the scan takes longer.
 struct SeabedScanParams {
   int rails = 3;
-  double rail_length = 10.0;        ///< [m]
-  double turn_radius = 1.5;         ///< [m] rail spacing is twice this
+  double rail_length = 10.0;  ///< [m]
+  double turn_radius = 1.5;   ///< [m] rail spacing is twice this
+  Junctions junctions = Junctions::kArc;
+  double easement_length = 1.0;     ///< [m] each easement of an eased turn (with kEased)
   double speed = 0.25;              ///< [m/s]
   double depth = 2.0;               ///< [m]
   Vector2 start = Vector2::Zero();  ///< [m] north, east of the first point
