@@ -5,11 +5,10 @@
 // path and unwrapped (continuous), roll and pitch references zero. The seabed-scanning task of
 // paper section 2.1 and a straight line are built from it. With semicircular turns (the
 // default, `Junctions::kArc`) the yaw-rate reference jumps at each rail/turn junction (its
-// derivative, an impulse, is dropped: docs/conventions.md
-// section 4); with eased turns (`Junctions::kEased`) curvature and
-// curvature rate are continuous, and so are yaw rate and yaw acceleration. After the end, a
-// constant-speed reference carries on straight along the final tangent; one with stop ramps
-// holds the final pose.
+// derivative, an impulse, is dropped: docs/conventions.md section 4); with eased turns
+// (`Junctions::kEased`) curvature and curvature rate are continuous, and so are yaw rate and yaw
+// acceleration. After the end, a constant-speed reference carries on straight along the final
+// tangent; one with stop ramps holds the final pose.
 #pragma once
 
 #include <memory>
