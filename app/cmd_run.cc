@@ -6,7 +6,10 @@
 #include <memory>
 
 #include "command.h"
+#include "handy/common/angles.h"
+#include "handy/io/builder.h"
 #include "handy/io/run.h"
+#include "handy/trajectory/easement.h"
 
 namespace handy::cli {
 namespace {
@@ -66,6 +69,19 @@ void PrintSummary(const io::RunResult& r, const std::string& out) {
   std::printf("  output: %s\n", out.c_str());
 }
 
+/// What eased junctions make of the turns (SolveEasedTurn): the equivalent radius of the peak
+/// curvature and the longer trajectory.
+void PrintEasedJunctions(const io::Scenario& s) {
+  const io::TrajectoryConfig& t = s.trajectory;
+  if (t.kind != "seabed_scan" || t.junctions != "eased" || t.rails < 2) return;
+  const EasedTurn turn = SolveEasedTurn(2.0 * t.turn_radius, t.easement_length);
+  std::printf(
+      "  eased junctions: easements of %.3f m, peak curvature 1/%.4f m (semicircles 1/%.4f m), "
+      "turns of %.3f m (semicircles %.3f m), trajectory %.2f s\n",
+      t.easement_length, turn.equivalent_radius, t.turn_radius, turn.length, kPi * t.turn_radius,
+      io::BuildTrajectory(s)->duration());
+}
+
 int Run(const RunCommandOptions& o) {
   const io::Scenario scenario = io::LoadScenario(o.scenario, o.overrides);
   const std::string out = o.out.empty() ? "out/" + scenario.name : o.out;
@@ -79,7 +95,10 @@ int Run(const RunCommandOptions& o) {
     return kExitRunFailed;
   }
   io::WriteRunFolder(result, out, o.force);
-  if (!o.quiet) PrintSummary(result, out);
+  if (!o.quiet) {
+    PrintSummary(result, out);
+    PrintEasedJunctions(scenario);
+  }
   return kExitOk;
 }
 

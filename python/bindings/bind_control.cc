@@ -191,8 +191,14 @@ void BindControl(py::module_& m) {
   m.def(
       "seabed_scan",
       [](int rails, double rail_length, double turn_radius, double speed, double depth,
-         const py::object& start, double heading, bool first_turn_starboard, double ramp_time) {
+         const py::object& start, double heading, bool first_turn_starboard, double ramp_time,
+         const std::string& junctions, double easement_length) {
         SeabedScanParams p;
+        if (junctions != "arc" && junctions != "eased") {
+          throw py::value_error("junctions: expected 'arc' or 'eased', got '" + junctions + "'");
+        }
+        p.junctions = junctions == "eased" ? Junctions::kEased : Junctions::kArc;
+        p.easement_length = easement_length;
         p.rails = rails;
         p.rail_length = rail_length;
         p.turn_radius = turn_radius;
@@ -213,11 +219,14 @@ void BindControl(py::module_& m) {
       py::arg("depth") = scan0.depth, py::arg_v("start", scan0.start, "[0, 0]"),
       py::arg("heading") = scan0.heading,
       py::arg("first_turn_starboard") = scan0.first_turn_starboard,
-      py::arg("ramp_time") = scan0.ramp_time,
+      py::arg("ramp_time") = scan0.ramp_time, py::arg("junctions") = "arc",
+      py::arg("easement_length") = scan0.easement_length,
       "The seabed-scanning task (paper section 2.1, Fig. 4): `rails` rails of `rail_length` [m]\n"
       "joined by semicircles of `turn_radius` [m], at `speed` [m/s] and `depth` [m], from "
       "`start`\n[m, north and east] with the first rail heading `heading` [rad]; `ramp_time` [s] "
-      "adds\nsmooth start and stop ramps. Raises ValueError naming the argument.");
+      "adds\nsmooth start and stop ramps. `junctions='eased'` turns by easement, arc, easement\n"
+      "(sin^2 curvature, easements of `easement_length` [m]) with the same rails and spacing.\n"
+      "Raises ValueError naming the argument.");
 
   const StraightLineParams line0;
   m.def(

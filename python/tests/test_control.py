@@ -187,6 +187,18 @@ def test_seabed_scan_is_the_paper_task():
     assert deeper.duration == pytest.approx((20 + 1.5 * math.pi) / U, abs=1e-12)
 
 
+def test_seabed_scan_with_eased_junctions():
+    eased = api.seabed_scan(junctions="eased")
+    # Easements of 1 m and an arc of peak radius 1.48409 m: the turns are 5.662 m (4.712 m).
+    assert eased.duration == pytest.approx(165.30, abs=0.005)
+    assert eased.evaluate(100.0).eta[1] == pytest.approx(3.0, abs=1e-12)    # second rail, y = 3
+    tj = 10.0 / U                                     # the first junction: yaw rate continuous
+    assert abs(eased.evaluate(tj + 1e-6).eta_dot[5] - eased.evaluate(tj - 1e-6).eta_dot[5]) < 1e-9
+    arc = api.seabed_scan()
+    assert arc.evaluate(tj + 1e-6).eta_dot[5] - arc.evaluate(tj - 1e-6).eta_dot[5] == \
+        pytest.approx(U / 1.5, abs=1e-9)
+
+
 def test_straight_line_and_reference_objects():
     line = api.straight_line(length=8.0, speed=0.5, heading=math.pi / 2, start=[1.0, 2.0])
     assert line.duration == pytest.approx(16.0)
@@ -249,6 +261,9 @@ Z6, Z12 = np.zeros(6), np.zeros(12)
      r"^task: unknown DOF 'swerve'"),
     (lambda m, c, r: api.seabed_scan(rails=0), r"^rails: "),
     (lambda m, c, r: api.seabed_scan(speed=-1.0), r"^speed: "),
+    (lambda m, c, r: api.seabed_scan(junctions="eased", easement_length=4.0),
+     r"^easement_length: expected a length of at most 3.8595 m"),
+    (lambda m, c, r: api.seabed_scan(junctions="clothoid"), r"^junctions: expected 'arc' or"),
     (lambda m, c, r: api.straight_line(length=0.0), r"^length: "),
     (lambda m, c, r: api.Reference(np.zeros(3)), r"^eta: expected 6 numbers, got 3"),
 ])

@@ -43,6 +43,8 @@ std::unique_ptr<Trajectory> BuildTrajectory(const Scenario& s) {
     p.start = t.start;
     p.heading = Rad(t.heading_deg);
     p.first_turn_starboard = t.first_turn_starboard;
+    p.junctions = t.junctions == "eased" ? Junctions::kEased : Junctions::kArc;
+    p.easement_length = t.easement_length;
     p.ramp_time = t.ramp_time;
     return MakeSeabedScan(p);
   } catch (const ConfigError& e) {

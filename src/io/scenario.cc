@@ -44,6 +44,8 @@ TrajectoryConfig ParseTrajectory(YamlReader& r) {
     t.turn_radius = r.Number("turn_radius", t.turn_radius, {Sign::kPositive, "m"});
     t.first_turn_starboard =
         r.Choice("first_turn", "starboard", {"starboard", "port"}) == "starboard";
+    t.junctions = r.Choice("junctions", t.junctions, {"arc", "eased"});
+    t.easement_length = r.Number("easement_length", t.easement_length, {Sign::kPositive, "m"});
   } else {
     t.length = r.Number("length", t.length, {Sign::kPositive, "m"});
   }
@@ -64,6 +66,8 @@ YAML::Node TrajectoryToYaml(const TrajectoryConfig& t) {
     n["rail_length"] = YamlNumber(t.rail_length);
     n["turn_radius"] = YamlNumber(t.turn_radius);
     n["first_turn"] = t.first_turn_starboard ? "starboard" : "port";
+    n["junctions"] = t.junctions;
+    n["easement_length"] = YamlNumber(t.easement_length);
   } else {
     n["length"] = YamlNumber(t.length);
   }

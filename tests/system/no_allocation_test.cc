@@ -1,13 +1,17 @@
 // The simulation step never touches the heap (fixed-size Eigen in the hot path): 1000 steps of
 // Simulator::Step and a whole Simulator::Run with a reserved log, with and without saturated
-// thrusters, make no heap call (testing/allocation_counter.h counts them). Each controller
-// kind's Step alone is covered by the controller contract (tests/control).
+// thrusters, make no heap call (testing/allocation_counter.h counts them), nor 1500 steps
+// through an eased junction (positions by quadrature, the LOS projection onto an easement) with
+// H_p, LOS and SMC. Each controller kind's Step alone is covered by the controller contract
+// (tests/control).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <vector>
 
 #include "handy/control/handy_controller.h"
+#include "handy/control/los_controller.h"
+#include "handy/control/sliding_mode_controller.h"
 #include "handy/sim/simulator.h"
 #include "testing/allocation_counter.h"
 #include "testing/fixtures.h"
@@ -94,6 +98,39 @@ TEST(NoAllocation, SimulatorStepAndRunWithThrusterLimits) {
   VehicleParams p = testing::RsmParams();
   p.thrusters = LimitedRsmThrusters(2.0);
   ExpectSimulatorAllocationFree(std::make_shared<const VehicleModel>(p), true);
+}
+
+TEST(NoAllocation, SimulatorStepThroughEasedJunctions) {
+  HANDY_SKIP_WITHOUT_ALLOCATION_COUNTER();
+  SeabedScanParams p;
+  p.junctions = Junctions::kEased;
+  const std::shared_ptr<const PathTrajectory> scan = MakeSeabedScan(p);
+  const auto model = testing::RsmModel();
+  const auto path = std::make_shared<const Path>(scan->path());
+  HandyController hp(model, testing::PaperControllerParams(testing::RollCompensation()));
+  LosController los(model, path, LosParams{});
+  SlidingModeController smc(model, SmcParams{});
+  for (Controller* controller : std::initializer_list<Controller*>{&hp, &los, &smc}) {
+    SimulationConfig sc = testing::PaperStart();
+    sc.duration = 60.0;
+    sc.tracking_point = testing::kPaperE;
+    Simulator sim(*model, *controller, *scan, sc);
+    Sample s;
+    for (int k = 0; k < 3900; ++k) sim.Step(&s);  // to just before the first junction (40 s)
+    bool in_easement = false;
+    long counted = 0;
+    {
+      testing::AllocationWindow w;
+      for (int k = 0; k < 1500; ++k) {  // the entry easement (40-44 s) and into the arc
+        ASSERT_EQ(sim.Step(&s), SimulationStatus::kRunning) << sim.message();
+        in_easement =
+            in_easement || scan->path().segments()[static_cast<size_t>(s.ref.segment)].easement;
+      }
+      counted = w.count();
+    }
+    EXPECT_TRUE(in_easement);
+    EXPECT_EQ(counted, 0);
+  }
 }
 
 }  // namespace

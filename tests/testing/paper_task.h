@@ -124,9 +124,12 @@ inline TaskResult SummarizeTask(const ClosedLoopRun& run, const PathTrajectory& 
   r.status = run.status;
   r.message = run.message;
   const auto& segs = traj.path().segments();
-  std::vector<double> rail_end;  // end times of the rails (even segment indices) after the first
-  for (size_t i = 2; i < segs.size(); i += 2) {
-    rail_end.push_back((segs[i].s_begin + segs[i].length) / traj.time_law().speed);
+  std::vector<double>
+      rail_end;  // end times of the rails (segments that do not turn) after the first
+  for (size_t i = 1; i < segs.size(); ++i) {
+    if (!segs[i].Turns()) {
+      rail_end.push_back((segs[i].s_begin + segs[i].length) / traj.time_law().speed);
+    }
   }
   r.rail_end_error.assign(rail_end.size(), 0.0);
   const std::vector<Sample>& log = run.log;
@@ -135,7 +138,7 @@ inline TaskResult SummarizeTask(const ClosedLoopRun& run, const PathTrajectory& 
     for (int i = 0; i < 3; ++i) r.max_e[i] = std::max(r.max_e[i], std::abs(s.error(i)));
     const double epsi = std::abs(Deg(s.error(5)));
     r.max_e_psi_deg = std::max(r.max_e_psi_deg, epsi);
-    if (segs[static_cast<size_t>(s.ref.segment)].curvature != 0.0) {
+    if (segs[static_cast<size_t>(s.ref.segment)].Turns()) {
       r.max_e_psi_turns_deg = std::max(r.max_e_psi_turns_deg, epsi);
     }
     r.max_roll_deg = std::max(r.max_roll_deg, std::abs(Deg(s.eta(3))));

@@ -22,6 +22,8 @@ struct TrajectoryConfig {
   double rail_length = 10.0;  ///< [m]
   double turn_radius = 1.5;   ///< [m]
   bool first_turn_starboard = true;
+  std::string junctions = "arc";  ///< arc | eased (sin^2 easements, trajectory/easement.h)
+  double easement_length = 1.0;   ///< [m] each easement of an eased turn
   // straight_line
   double length = 20.0;  ///< [m]
   // both
