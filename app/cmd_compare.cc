@@ -1,6 +1,8 @@
 // handy compare: run a study file (several runs of one task), write each run folder, the
 // comparison table and the figures. The logic is in src/io/study.cc; this file translates
 // options, prints progress and calls the plotting script.
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "command.h"
+#include "handy/io/interrupt.h"
 #include "handy/io/study.h"
 
 namespace handy::cli {
@@ -57,7 +60,15 @@ int Compare(const CompareOptions& o) {
   options.force = o.force;
   if (!o.quiet)
     options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  io::InstallStopHandlers();  // SIGINT, SIGTERM: stop the runs at their next step, write nothing
+  options.stop = io::StopFlag();
   const io::StudyResult result = io::RunStudy(study, scenarios, out, options);
+  if (result.interrupted) {
+    PrintError(fmt::format("compare {} interrupted by {} ({} of {} runs done); nothing was written",
+                           study.name, io::SignalName(io::StopSignal()), result.Done(),
+                           study.runs.size()));
+    return 128 + io::StopSignal();
+  }
 
   if (!o.quiet) PrintTable(result);
   std::printf("table: %s and %s\n", (out / "comparison.md").c_str(),
@@ -105,7 +116,8 @@ void RegisterCompareCommand(CommandSet& commands) {
       "Example:\n"
       "  handy compare studies/paper.yaml --out out/paper --force --jobs 4\n"
       "Exit codes: 0 every run as the study expects, 1 figures failed, 2 bad input (nothing "
-      "run or written), 3 a run failed (the table says which and why).");
+      "run or written), 3 a run failed (the table says which and why), 130 / 143 interrupted by "
+      "SIGINT / SIGTERM (nothing written).");
 }
 
 }  // namespace handy::cli

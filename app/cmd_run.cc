@@ -1,4 +1,5 @@
 // handy run: simulate a scenario and write its run folder.
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -8,6 +9,7 @@
 #include "command.h"
 #include "handy/common/angles.h"
 #include "handy/io/builder.h"
+#include "handy/io/interrupt.h"
 #include "handy/io/run.h"
 #include "handy/trajectory/easement.h"
 
@@ -89,7 +91,15 @@ int Run(const RunCommandOptions& o) {
   ProgressPrinter progress(scenario.name);
   io::RunOptions run_options;
   if (!o.quiet) run_options.progress = [&](double f, double t) { progress.Update(f, t); };
+  io::InstallStopHandlers();  // SIGINT, SIGTERM: stop at the next step, write nothing
+  run_options.stop = io::StopFlag();
   const io::RunResult result = io::RunScenario(scenario, run_options);
+  if (io::StopSignal() != 0) {
+    PrintError(fmt::format("run {} interrupted by {} at t = {:.3f} s; nothing was written",
+                           scenario.name, io::SignalName(io::StopSignal()),
+                           result.metrics.sim_time_s));
+    return 128 + io::StopSignal();
+  }
   if (!result.finished()) {
     PrintError("run " + scenario.name + " failed: " + result.message + "; nothing was written");
     return kExitRunFailed;
@@ -126,7 +136,8 @@ void RegisterRunCommand(CommandSet& commands) {
   cmd->footer(
       "Example:\n"
       "  handy run scenarios/paper-hp.yaml --set trajectory.speed=0.3 --out out/hp-fast\n"
-      "Exit codes: 0 done, 2 bad input, 3 the simulation failed numerically (nothing written).");
+      "Exit codes: 0 done, 2 bad input, 3 the simulation failed numerically (nothing written), "
+      "130 / 143 interrupted by SIGINT / SIGTERM (nothing written).");
 }
 
 }  // namespace handy::cli

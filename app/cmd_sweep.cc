@@ -3,6 +3,8 @@
 // (summary.md, summary.json), the resolved sweep (sweep.yaml) and the figure. The logic is in
 // src/io/sweep.cc; this file translates options, prints progress and calls the plotting
 // script (app/command.h).
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +14,8 @@
 #include <vector>
 
 #include "command.h"
+#include "handy/io/interrupt.h"
+#include "handy/io/output_folder.h"
 #include "handy/io/sweep.h"
 #include "sweep_progress.h"
 
@@ -85,7 +89,17 @@ int RunSweepCommand(const SweepCommandOptions& o) {
       progress.Update(done, total, elapsed);
     };
   }
+  io::InstallStopHandlers();  // SIGINT, SIGTERM: keep the finished runs, stop the others
+  options.stop = io::StopFlag();
   const io::SweepResult result = io::RunSweep(sweep, runs, out, options);
+  if (result.interrupted) {
+    PrintError(
+        fmt::format("sweep {} interrupted by {}: {} keeps the {} of {} runs that had "
+                    "ended (runs.csv; marked interrupted in {})",
+                    sweep.name, io::SignalName(io::StopSignal()), out.string(), result.kept,
+                    runs.size(), io::kOutputMarker));
+    return 128 + io::StopSignal();
+  }
 
   if (!o.quiet) PrintSummary(sweep, runs, result);
   std::printf("table: %s, %s and %s\n", (out / "runs.csv").c_str(), (out / "summary.md").c_str(),
@@ -129,7 +143,8 @@ void RegisterSweepCommand(CommandSet& commands) {
       "  handy sweep studies/sweep-hr-speed-current.yaml --out out/sweep --force --jobs 2\n"
       "A run that fails numerically is a row with status failed in runs.csv, not an error.\n"
       "Exit codes: 0 done, 1 I/O error or the figure failed (the tables are written), 2 bad "
-      "input (nothing run or written).");
+      "input (nothing run or written), 130 / 143 interrupted by SIGINT / SIGTERM (the runs that "
+      "had ended are kept).");
 }
 
 }  // namespace handy::cli

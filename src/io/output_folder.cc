@@ -251,9 +251,9 @@ StagedFolder::~StagedFolder() {
   if (!committed_) fs::remove_all(path_, ec);
 }
 
-void StagedFolder::Commit() {
+void StagedFolder::Commit(const char* state) {
   TestPause("commit");  // tests/app/output_safety_test.cc: a second writer goes first
-  WriteMarker(path_, "complete");
+  WriteMarker(path_, state);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(target_, ec);
   if (!fs::exists(st)) {

@@ -11,6 +11,7 @@
 
 #include "handy/common/error.h"
 #include "handy/io/builder.h"
+#include "handy/io/interrupt.h"
 #include "handy/kinematics/kinematics.h"
 
 #include "batch_common.h"
@@ -30,12 +31,14 @@ struct ProgressData {
 
 void ProgressThunk(double fraction, void* data) {
   const auto* d = static_cast<const ProgressData*>(data);
-  d->options->progress(fraction, fraction * d->duration);
+  TestPause("run");  // tests/app/signals_test.cc signals the run here
+  if (d->options->progress) d->options->progress(fraction, fraction * d->duration);
 }
 
 }  // namespace
 
 const char* StatusName(SimulationStatus status) noexcept {
+  if (status == SimulationStatus::kInterrupted) return "interrupted";
   return status == SimulationStatus::kFinished ? "finished" : "failed";
 }
 
@@ -60,7 +63,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   r.samples.reserve(static_cast<size_t>(sim->num_steps()) + 1);
   ProgressData pd{&options, sim->duration()};
   const auto start = std::chrono::steady_clock::now();
-  r.status = sim->Run(&r.samples, options.progress ? ProgressThunk : nullptr, &pd);
+  r.status = sim->Run(&r.samples, options.progress || TestPauseSet("run") ? ProgressThunk : nullptr,
+                      &pd, options.stop);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!r.finished()) r.message = sim->message();
   r.metrics = ComputeMetrics(r.samples, r.dt, scenario.simulation.metrics_from);

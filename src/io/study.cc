@@ -174,6 +174,12 @@ std::string StudyRunOutcome::StatusText() const {
   return expect_failure ? "failed (expected)" : "failed";
 }
 
+size_t StudyResult::Done() const noexcept {
+  return static_cast<size_t>(std::count_if(runs.begin(), runs.end(), [](const StudyRunOutcome& o) {
+    return !o.label.empty() && o.result.status != SimulationStatus::kInterrupted;
+  }));
+}
+
 bool StudyResult::ok() const noexcept {
   return std::all_of(runs.begin(), runs.end(),
                      [](const StudyRunOutcome& o) { return o.as_expected(); });
@@ -205,6 +211,7 @@ StudyResult RunStudy(const Study& study, const std::vector<Scenario>& scenarios,
   std::atomic<size_t> next{0};
   auto worker = [&] {
     for (size_t i = next++; i < study.runs.size(); i = next++) {
+      if (options.stop && options.stop->load()) break;  // interrupted: start nothing new
       const StudyRun& run = study.runs[i];
       StudyRunOutcome& o = result.runs[i];
       o.label = run.label;
@@ -212,8 +219,11 @@ StudyResult RunStudy(const Study& study, const std::vector<Scenario>& scenarios,
       o.note = run.note;
       log(fmt::format("[{}/{}] {}: running", i + 1, study.runs.size(), run.label));
       try {
-        o.result = RunScenario(scenarios[i]);
+        RunOptions run_options;
+        run_options.stop = options.stop;
+        o.result = RunScenario(scenarios[i], run_options);
         o.simulated = true;
+        if (o.result.status == SimulationStatus::kInterrupted) continue;  // nothing to write
         if (!o.result.finished()) o.message = o.result.message;
         WriteRunFolder(o.result, staging / run.label, false);
         o.folder = run.label;
@@ -236,6 +246,10 @@ StudyResult RunStudy(const Study& study, const std::vector<Scenario>& scenarios,
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  if (options.stop && options.stop->load()) {
+    result.interrupted = true;
+    return result;  // the staging folder is removed with `staged`: nothing is written
+  }
   WriteText(staging / "comparison.md", ComparisonMarkdown(study, result));
   WriteText(staging / "comparison.json", ComparisonJson(study, result));
 

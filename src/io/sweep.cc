@@ -20,6 +20,7 @@
 
 #include "handy/common/error.h"
 #include "handy/io/builder.h"
+#include "handy/io/interrupt.h"
 #include "handy/io/tracking_point_design.h"
 #include "handy/io/yaml_reader.h"
 
@@ -536,17 +537,20 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
   result.runs.resize(runs.size());
   std::mutex progress_mutex;
   size_t done = 0;
+  std::vector<char> ended(runs.size(), 0);  // per run: finished or failed (not interrupted)
 
   // Each run loads and builds its own scenario, model, controller and simulator: runs share
   // nothing mutable, and a run's outcome does not depend on which thread ran it.
   std::atomic<size_t> next{0};
   auto worker = [&] {
     for (size_t i = next++; i < runs.size(); i = next++) {
+      if (options.stop && options.stop->load()) break;  // interrupted: start nothing new
       SweepRunOutcome& o = result.runs[i];
       try {
         const Scenario scenario = LoadScenario(sweep.base, runs[i].overrides);
         RunOptions run_options;
         run_options.resolved_yaml = false;  // no run folder is written
+        run_options.stop = options.stop;
         RunResult r = RunScenario(scenario, run_options);
         o.metrics = r.metrics;
         r.samples.clear();  // the timeseries is not kept: free it now
@@ -566,12 +570,15 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
       } catch (...) {
         o.message = "unknown error";
       }
+      if (o.simulated && o.status == SimulationStatus::kInterrupted) break;
+      ended[i] = 1;
       if (options.progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
         options.progress(
             ++done, runs.size(),
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
+      TestPause("row");  // tests/app/signals_test.cc signals the sweep here
     }
   };
   const size_t jobs = std::clamp<size_t>(static_cast<size_t>(std::max(options.jobs, 1)), 1,
@@ -584,6 +591,29 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  if (options.stop && options.stop->load()) {
+    // Keep what is done: the rows of the runs that ended, in a folder marked interrupted (not
+    // a staging folder: never removed as stale).
+    std::vector<SweepRun> kept_runs;
+    SweepResult kept = result;
+    kept.runs.clear();
+    for (size_t i = 0; i < runs.size(); ++i) {
+      if (!ended[i]) continue;
+      kept_runs.push_back(runs[i]);
+      kept.runs.push_back(result.runs[i]);
+    }
+    result.interrupted = true;
+    result.kept = kept_runs.size();
+    WriteText(staging / "runs.csv", RunsCsv(sweep, kept_runs, kept));
+    WriteText(staging / "summary.md",
+              fmt::format("# Sweep {}: interrupted\n\nThe sweep was interrupted after {} of {} "
+                          "runs had ended; runs.csv holds those runs only (its index column "
+                          "says which), and no statistics were computed.\n",
+                          sweep.name, kept_runs.size(), runs.size()));
+    WriteText(staging / "sweep.yaml", ResolvedSweepYaml(sweep));
+    staged.Commit("interrupted");
+    return result;
+  }
   WriteText(staging / "runs.csv", RunsCsv(sweep, runs, result));
   WriteText(staging / "summary.md", SweepSummaryMarkdown(sweep, runs, result));
   WriteText(staging / "summary.json", SweepSummaryJson(sweep, runs, result));

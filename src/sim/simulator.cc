@@ -152,11 +152,18 @@ SimulationStatus Simulator::Step(Sample* s) noexcept {
 }
 
 SimulationStatus Simulator::Run(std::vector<Sample>* log, void (*progress)(double, void*),
-                                void* progress_data) {
+                                void* progress_data, const std::atomic<bool>* stop) {
   Sample s;
   SimulationStatus st = SimulationStatus::kRunning;
   const long every = num_steps_ / 100 > 0 ? num_steps_ / 100 : 1;
   while (st == SimulationStatus::kRunning) {
+    // A stop request (a signal) is honoured between steps, never inside one.
+    if (stop && stop->load(std::memory_order_acquire)) {
+      char text[64];
+      std::snprintf(text, sizeof text, "t = %.3f s: interrupted", t_);
+      message_ = text;
+      return SimulationStatus::kInterrupted;
+    }
     st = Step(&s);
     if (log) log->push_back(s);
     if (progress && k_ % every == 0) progress(static_cast<double>(k_) / num_steps_, progress_data);

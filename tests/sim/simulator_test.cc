@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "handy/common/angles.h"
 #include "handy/common/error.h"
@@ -247,6 +249,44 @@ TEST(Simulator, AStepLongerThanTheDurationIsRefused) {
   EXPECT_NE(message.find("duration"), std::string::npos) << message;
   sc.dt = 0.5;  // one step of exactly the duration is a run
   EXPECT_EQ(SimulatorErrorKey(sc), "");
+}
+
+// A stop request (SIGINT/SIGTERM through handy/io/interrupt.h) ends Run at the next step
+// boundary: the steps done are logged whole, the status says interrupted and the time.
+TEST(Simulator, RunStopsAtTheStepBoundaryAfterAStopRequest) {
+  const auto model = testing::RsmModel();
+  const auto scan = testing::PaperScan();
+  HandyController controller(model, WithE(Vector3(0.2, 0.0, 0.2)));
+  SimulationConfig sc = testing::PaperStart();
+  sc.duration = 1.0;  // 100 steps: progress after every step
+  std::atomic<bool> stop{false};
+  {
+    Simulator sim(*model, controller, *scan, sc);
+    std::vector<Sample> log;
+    EXPECT_EQ(sim.Run(&log, nullptr, nullptr, &stop), SimulationStatus::kFinished);
+    EXPECT_EQ(log.size(), 101u);  // unset: the whole run
+  }
+  // Set by the progress callback after step 37: step 38 never starts.
+  struct Data {
+    std::atomic<bool>* stop;
+    const Simulator* sim;
+  };
+  Simulator sim(*model, controller, *scan, sc);
+  Data data{&stop, &sim};
+  std::vector<Sample> log;
+  const auto at_37 = [](double, void* d) {
+    auto* data = static_cast<Data*>(d);
+    if (data->sim->step_index() == 37) data->stop->store(true);
+  };
+  EXPECT_EQ(sim.Run(&log, at_37, &data, &stop), SimulationStatus::kInterrupted);
+  EXPECT_EQ(sim.step_index(), 37);
+  EXPECT_EQ(log.size(), 37u);  // samples t_0 .. t_36, no final sample
+  EXPECT_NEAR(sim.time(), 0.37, 1e-12);
+  EXPECT_EQ(sim.message(), "t = 0.370 s: interrupted");
+  // Set before the start: not one step.
+  Simulator fresh(*model, controller, *scan, sc);
+  EXPECT_EQ(fresh.Run(&log, nullptr, nullptr, &stop), SimulationStatus::kInterrupted);
+  EXPECT_EQ(fresh.step_index(), 0);
 }
 
 }  // namespace

@@ -60,8 +60,9 @@ class StagedFolder {
   /// Puts the staging folder in target's place (after the test hook TestPause("commit"),
   /// interrupt.h). Without force, a target that appeared since
   /// the check (another writer) is not replaced: InputError naming it, and this folder is
-  /// removed. With force, a target is replaced only when it holds kOutputMarker.
-  void Commit();
+  /// removed. With force, a target is replaced only when it holds kOutputMarker. `state` goes
+  /// into the marker: "complete", or "interrupted" for a sweep that kept its finished runs.
+  void Commit(const char* state = "complete");
 
  private:
   std::filesystem::path target_, parent_, path_;

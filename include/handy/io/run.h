@@ -8,6 +8,7 @@
 //   WriteRunFolder(r, "out/paper-hp", force);      // timeseries.csv, metrics.json, scenario.yaml
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -28,6 +29,9 @@ struct RunOptions {
   /// folders, turns it off: emitting the vehicle and scenario as YAML is a large part of a
   /// short run's cost.
   bool resolved_yaml = true;
+  /// When set (a signal, handy/io/interrupt.h), the run stops at the next step boundary with
+  /// status kInterrupted; may be null.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunResult {
@@ -67,7 +71,7 @@ void WriteTimeseriesCsv(const RunResult& result, const std::filesystem::path& fi
 /// metrics.json text (keys in the order of the shared brief).
 std::string MetricsJson(const RunResult& result);
 
-/// "finished" or "failed".
+/// "finished", "interrupted" or "failed".
 const char* StatusName(SimulationStatus status) noexcept;
 
 }  // namespace handy::io

@@ -9,6 +9,7 @@
 //   // r.ok(): every run ended as its study entry expects (finished, unless `expect: failed`)
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -55,6 +56,9 @@ struct StudyOptions {
   bool force = false;  ///< replace an existing non-empty output folder
   /// Called (from any thread, serialised) with one line of progress per run; may be empty.
   std::function<void(const std::string& line)> log;
+  /// When set (a signal, handy/io/interrupt.h), no new run starts and the running ones stop at
+  /// their next step; RunStudy then writes nothing (StudyResult::interrupted). May be null.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// What became of one run.
@@ -78,6 +82,10 @@ struct StudyResult {
   std::filesystem::path out_dir;
   std::vector<StudyRunOutcome> runs;  ///< in the study's order
   double wall_time_s = 0.0;           ///< [s] the whole study
+  /// StudyOptions::stop was set: nothing was written (the staging folder is removed).
+  bool interrupted = false;
+  /// Runs that ended (finished or failed, not interrupted or not started).
+  size_t Done() const noexcept;
 
   bool ok() const noexcept;
 };

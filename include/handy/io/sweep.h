@@ -17,6 +17,7 @@
 // double (YamlNumber): the `overrides` column of runs.csv reproduces the run bit for bit.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -121,6 +122,10 @@ struct SweepOptions {
   /// Called after each run (from any thread, serialised) with the runs done, the total and
   /// the time since the start [s]; may be empty.
   std::function<void(size_t done, size_t total, double elapsed_s)> progress;
+  /// When set (a signal, handy/io/interrupt.h), no new run starts and the running ones stop at
+  /// their next step; RunSweep then keeps the finished runs (SweepResult::interrupted). May be
+  /// null.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// What became of one run (no samples: they are freed once the metrics are computed).
@@ -142,6 +147,10 @@ struct SweepResult {
   std::vector<SweepRunOutcome> runs;  ///< in index order
   double wall_time_s = 0.0;           ///< [s] the whole sweep
   int jobs = 1;                       ///< threads used
+  /// SweepOptions::stop was set: out_dir holds runs.csv with the runs that ended (finished or
+  /// failed) only, sweep.yaml and a summary.md saying so; its marker says `state: interrupted`.
+  bool interrupted = false;
+  size_t kept = 0;  ///< the runs in runs.csv when interrupted
 
   size_t Finished() const;
   size_t Forbidden() const;  ///< runs not simulated because a design rule forbids their E

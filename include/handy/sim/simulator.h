@@ -6,6 +6,7 @@
 // reserved) nor throw.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,7 +34,16 @@ struct SimulationConfig {
   long max_steps = 1000000000;
 };
 
-enum class SimulationStatus { kRunning, kFinished, kNonFinite, kSingularAttitude, kDiverged };
+/// kInterrupted: Run's stop flag was set (SIGINT/SIGTERM, handy/io/interrupt.h), the run stopped
+/// at a step boundary.
+enum class SimulationStatus {
+  kRunning,
+  kFinished,
+  kNonFinite,
+  kSingularAttitude,
+  kDiverged,
+  kInterrupted
+};
 
 /// One logged instant.
 struct Sample {
@@ -60,9 +70,11 @@ class Simulator {
   SimulationStatus Step(Sample* sample) noexcept;
   /// Runs to the end. If `log` is non-null it receives num_steps()+1 samples (the last one is
   /// the final state, with the control evaluated there but not applied); reserve it first to
-  /// avoid allocation. `progress` (may be null) is called about every 1% of the run.
+  /// avoid allocation. `progress` (may be null) is called about every 1% of the run. When
+  /// `stop` (may be null) is set, the run stops at the next step boundary: kInterrupted, with
+  /// the time in message() ("t = 1.000 s: interrupted").
   SimulationStatus Run(std::vector<Sample>* log, void (*progress)(double fraction, void*) = nullptr,
-                       void* progress_data = nullptr);
+                       void* progress_data = nullptr, const std::atomic<bool>* stop = nullptr);
 
   double time() const noexcept { return t_; }
   /// [m] The point whose errors Sample::error holds (the config's, else the controller's).
