@@ -117,6 +117,7 @@ void RegisterCheckCommand(CommandSet& commands) {
       ->capture_default_str();
   cmd->add_option("--point", opt->point, "tracking point E = ex,ey,ez [m]")->capture_default_str();
   cmd->add_option("--min-lever", opt->min_lever, "warn below this lever arm [m]")
+      ->check(NonNegativeFinite("a length [m]"))
       ->capture_default_str();
   cmd->footer("Example: handy check vehicles/rsm.yaml --speed 0.5");
 }

@@ -63,6 +63,7 @@ void RegisterSolutionsCommand(CommandSet& commands) {
   cmd->add_option("--point", opt->point, "tracking point E = ex,ey,ez [m] in the body frame")
       ->capture_default_str();
   cmd->add_option("--min-lever", opt->min_lever, "warn below this lever arm [m]")
+      ->check(NonNegativeFinite("a length [m]"))
       ->capture_default_str();
   cmd->footer(
       "Example: handy solutions vehicles/rsm.yaml --task surge,sway,heave,yaw --point 0.2,0,0.2");

@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <utility>
@@ -83,6 +84,19 @@ inline CLI::Validator NonEmpty(const std::string& what) {
   return CLI::Validator(
       [what](std::string& value) {
         return value.empty() ? "expected " + what + ", got an empty text" : std::string();
+      },
+      "");
+}
+
+/// Refuses a number that is negative, NaN or infinite (CLI11's NonNegativeNumber lets NaN through).
+inline CLI::Validator NonNegativeFinite(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& value) {
+        double x = 0.0;
+        const bool number = CLI::detail::lexical_cast(value, x);
+        return number && std::isfinite(x) && x >= 0.0
+                   ? std::string()
+                   : "expected " + what + " >= 0, got '" + value + "'";
       },
       "");
 }

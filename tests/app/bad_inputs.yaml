@@ -998,6 +998,18 @@ cases:
     args: ["check", "vehicles/rsm.yaml", "--speed", "fast"]
     exit: 2
     message: "Could not convert: --speed = fast (see '"
+  - name: check_min_lever_negative
+    args: ["check", "vehicles/rsm.yaml", "--min-lever", "-1"]
+    exit: 2
+    message: ["--min-lever", "expected a length [m] >= 0, got '-1'"]
+  - name: check_min_lever_nan
+    args: ["check", "vehicles/rsm.yaml", "--min-lever", "nan"]
+    exit: 2
+    message: ["--min-lever", "got 'nan'"]
+  - name: solutions_min_lever_negative
+    args: ["solutions", "vehicles/rsm.yaml", "--min-lever", "-0.1"]
+    exit: 2
+    message: ["--min-lever", "got '-0.1'"]
   - name: check_point_two_numbers
     args: ["check", "vehicles/rsm.yaml", "--point", "1,2"]
     exit: 2
