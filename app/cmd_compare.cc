@@ -3,6 +3,7 @@
 // options, prints progress and calls the plotting script.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -29,25 +30,30 @@ struct CompareOptions {
   bool quiet = false;
 };
 
+/// One line per run: status, the metrics the summaries show (kInSummaries), wall time.
 void PrintTable(const io::StudyResult& r) {
-  std::printf("%-12s %-26s %9s %9s %9s %9s %9s %9s %9s\n", "run", "status", "e_x [mm]", "e_y [mm]",
-              "e_z [mm]", "yaw [deg]", "roll [deg]", "thrust[N]", "wall [s]");
+  std::string header = fmt::format("{:<12} {:<26}", "run", "status");
+  for (const MetricField& f : kMetricFields)
+    if (f.shown & kInSummaries) header += fmt::format(" {:>9}", f.Heading());
+  std::printf("%s %9s\n", header.c_str(), "wall [s]");
   for (const auto& o : r.runs) {
     if (!o.simulated) {
       std::printf("%-12s %-26s %s\n", o.label.c_str(), o.StatusText().c_str(), o.message.c_str());
       continue;
     }
-    const Metrics& m = o.result.metrics;
-    std::printf("%-12s %-26s %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f\n", o.label.c_str(),
-                o.StatusText().c_str(), 1e3 * m.max_abs_e_x_m, 1e3 * m.max_abs_e_y_m,
-                1e3 * m.max_abs_e_z_m, m.max_abs_e_psi_deg, m.max_abs_phi_deg,
-                m.max_thruster_force_N, o.result.wall_time_s);
+    std::string row = fmt::format("{:<12} {:<26}", o.label, o.StatusText());
+    for (const MetricField& f : kMetricFields) {
+      if (!(f.shown & kInSummaries)) continue;
+      row += fmt::format(" {:>{}.{}f}", f.Scaled(o.result.metrics),
+                         std::max<size_t>(9, f.Heading().size()), f.decimals);
+    }
+    std::printf("%s %9.2f\n", row.c_str(), o.result.wall_time_s);
   }
 }
 
 int Compare(const CompareOptions& o) {
   if (o.jobs < 1) {
-    PrintError("--jobs: expected an integer >= 1, got " + std::to_string(o.jobs));
+    PrintError(fmt::format("--jobs: expected an integer >= 1, got {}", o.jobs));
     return kExitBadInput;
   }
   // Everything is checked before anything runs or is written.

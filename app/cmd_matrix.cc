@@ -6,6 +6,7 @@
 #include "command.h"
 #include "handy/common/error.h"
 #include "handy/guidance/handy_matrix.h"
+#include "handy/io/builder.h"
 #include "handy/io/scenario.h"
 #include "handy/io/vehicle_file.h"
 
@@ -51,15 +52,19 @@ int Matrix(const MatrixOptions& o) {
   std::string solution;
   if (!o.scenario.empty()) {
     const io::Scenario s = io::LoadScenario(o.scenario, o.overrides);
-    if (s.controller.kind != "handy") {
-      throw io::InputError(
-          o.scenario, "controller.kind",
-          "handy matrix needs a handy controller, got '" + s.controller.kind + "'");
+    const auto* handy = std::get_if<io::HandyConfig>(&s.controller);
+    if (!handy) {
+      throw io::InputError(o.scenario, "controller.kind",
+                           fmt::format("handy matrix needs a handy controller, got '{}'",
+                                       io::ControllerKind(s.controller)));
     }
     vehicle = s.vehicle.params;
     vehicle_from = s.vehicle.file.empty() ? o.scenario : s.vehicle.file;
-    p = s.controller.handy;
-    solution = s.controller.handy_solution;
+    // The solution as the run would use it ("auto" settled by the builder, once).
+    const io::BuiltScenario built = io::BuildScenario(s);
+    p = handy->params;
+    p.freed_rotations = built.solution.freed;
+    solution = built.solution.name;
   } else {
     if (o.vehicle.empty())
       throw io::InputError("--vehicle", "", "give --vehicle FILE or --scenario FILE");

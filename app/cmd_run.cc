@@ -64,18 +64,29 @@ void PrintSummary(const io::RunResult& r, const std::string& out) {
               r.scenario.c_str(), io::StatusName(r.status), r.controller.c_str(),
               r.solution.c_str(), m.steps, m.sim_time_s, r.wall_time_s, r.steps_per_second);
   if (!r.solution_why.empty()) std::printf("  solution: %s\n", r.solution_why.c_str());
-  std::printf("  peak |e| at E: x %.2f mm, y %.2f mm, z %.2f mm\n", 1e3 * m.max_abs_e_x_m,
-              1e3 * m.max_abs_e_y_m, 1e3 * m.max_abs_e_z_m);
-  std::printf("  peak yaw error %.2f deg, roll %.2f deg, pitch %.2f deg; peak thrust %.2f N\n",
-              m.max_abs_e_psi_deg, m.max_abs_phi_deg, m.max_abs_theta_deg, m.max_thruster_force_N);
+  // The metrics the summaries show (kInSummaries of kMetricFields), four to a line.
+  std::string line;
+  int on_line = 0;
+  for (const MetricField& f : kMetricFields) {
+    if (!(f.shown & kInSummaries)) continue;
+    line += fmt::format("{}{} {:.{}f} {}", on_line ? ", " : "  ", f.label, f.Scaled(m), f.decimals,
+                        f.unit);
+    if (++on_line == 4) {
+      std::printf("%s\n", line.c_str());
+      line.clear();
+      on_line = 0;
+    }
+  }
+  if (!line.empty()) std::printf("%s\n", line.c_str());
   std::printf("  output: %s\n", out.c_str());
 }
 
 /// What eased junctions make of the turns (SolveEasedTurn): the equivalent radius of the peak
 /// curvature and the longer trajectory.
 void PrintEasedJunctions(const io::Scenario& s) {
-  const io::TrajectoryConfig& t = s.trajectory;
-  if (t.kind != "seabed_scan" || t.junctions != "eased" || t.rails < 2) return;
+  const auto* scan = std::get_if<SeabedScanParams>(&s.trajectory);
+  if (!scan || scan->junctions != Junctions::kEased || scan->rails < 2) return;
+  const SeabedScanParams& t = *scan;
   const EasedTurn turn = SolveEasedTurn(2.0 * t.turn_radius, t.easement_length);
   std::printf(
       "  eased junctions: easements of %.3f m, peak curvature 1/%.4f m (semicircles 1/%.4f m), "

@@ -42,6 +42,8 @@ void PrintSummary(const io::Sweep& sweep, const std::vector<io::SweepRun>& runs,
               Duration(r.wall_time_s).c_str(), r.jobs, r.jobs == 1 ? "" : "s",
               r.wall_time_s > 0.0 ? static_cast<double>(r.runs.size()) / r.wall_time_s : 0.0);
   const std::vector<io::SweepGroup> groups = io::SummarizeSweep(sweep, runs, r);
+  const size_t xyz = io::SweepQuantityIndex("max_abs_e_xyz_mm");
+  const size_t thrust = io::SweepQuantityIndex("max_thruster_force_N");
   if (groups.size() > 1 && groups.size() <= 20) {
     std::printf("  %-48s %5s %9s %9s %9s %9s\n", "group", "ok", "mean [mm]", "max [mm]", "mean [N]",
                 "max [N]");
@@ -51,15 +53,16 @@ void PrintSummary(const io::Sweep& sweep, const std::vector<io::SweepRun>& runs,
         continue;
       }
       std::printf("  %-48s %2zu/%-2zu %9.2f %9.2f %9.2f %9.2f\n", g.label.c_str(), g.finished,
-                  g.runs, g.stats[3].mean, g.stats[3].max, g.stats[6].mean, g.stats[6].max);
+                  g.runs, g.stats[xyz].mean, g.stats[xyz].max, g.stats[thrust].mean,
+                  g.stats[thrust].max);
     }
   }
   const io::SweepGroup* worst = nullptr;
   for (const io::SweepGroup& g : groups)
-    if (g.has_worst && (!worst || g.stats[3].max > worst->stats[3].max)) worst = &g;
+    if (g.has_worst && (!worst || g.stats[xyz].max > worst->stats[xyz].max)) worst = &g;
   if (worst) {
     std::printf("  worst run %zu (%s): peak position error of E %.2f mm\n    %s\n", worst->worst,
-                worst->label.c_str(), worst->stats[3].max,
+                worst->label.c_str(), worst->stats[xyz].max,
                 io::ReproduceCommand(sweep, runs[worst->worst]).c_str());
   }
   for (size_t i = 0, shown = 0; i < r.runs.size() && shown < 5; ++i) {

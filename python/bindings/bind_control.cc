@@ -73,32 +73,26 @@ Eigen::Matrix<double, N, 1> VecOrZero(const py::handle& obj, const char* name) {
   throw py::value_error(name + ": " + e.message());
 }
 
-/// The Python keyword that a library key (controller.K, trajectory.rails, h_E, ...) is about.
+/// The Python keyword that a library key (K[2], rails, h_E, ...) is about.
 std::string ArgumentName(const ConfigError& e) {
   const std::string& key = e.key();
   const size_t dot = key.rfind('.');
   std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
-  // The design rules name h_E, which the solution sets; rule 1 is about where E lies.
-  if (name == "h_E") name = e.message().rfind("rule 1", 0) == 0 ? "tracking_point" : "solution";
+  name = name.substr(0, name.find('['));  // K[2] is the argument K
+  // A broken design rule is about where E lies (rule 1) or about the solution chosen.
+  if (const auto* rule = dynamic_cast<const DesignRuleError*>(&e)) {
+    name = rule->rule() == DesignRule::kRule1 ? "tracking_point" : "solution";
+  }
   return name;
 }
 
 /// freed_rotations from "none", "roll", "yaw", "pitch" or a '+'-joined set such as "yaw+pitch".
 DofMask ParseSolution(const std::string& solution) {
-  if (solution == "none") return DofMask::Zero();
-  DofMask freed;
   try {
-    freed = ParseDofList(solution, "solution");
+    return ParseSolutionName(solution, "solution");
   } catch (const ConfigError& e) {
-    throw py::value_error("solution: " + e.message() + ", or none; got '" + solution + "'");
+    RethrowAs(e, "solution");
   }
-  if (freed.head<3>().any()) {  // a solution frees rotations only (paper section 4)
-    throw py::value_error(
-        "solution: expected rotations (roll, yaw, pitch, or a '+'-joined set) "
-        "or none, got '" +
-        solution + "'");
-  }
-  return freed;
 }
 
 /// The task mask from a list of DOF names or one string "surge,sway,heave,yaw".

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "bindings.h"
+#include "handy/io/builder.h"
+#include "handy/io/resolved_scenario.h"
 #include "handy/io/run.h"
 #include "handy/io/scenario.h"
 #include "handy/kinematics/kinematics.h"
@@ -90,16 +92,17 @@ void BindIo(py::module_& m) {
       .def_property_readonly(
           "vehicle", [](const io::Scenario& s) { return VehicleModel(s.vehicle.params); },
           "The scenario's VehicleModel (a copy).")
-      .def_property_readonly("controller", [](const io::Scenario& s) { return s.controller.kind; })
+      .def_property_readonly("controller",
+                             [](const io::Scenario& s) { return io::ControllerKind(s.controller); })
       .def_property_readonly(
           "solution",
           [](const io::Scenario& s) { return io::ControllerSolutionName(s.controller); })
       .def_property_readonly(
           "tracking_point",
           [](const io::Scenario& s) -> Vector3 {
-            return io::ControllerTrackingPoint(s.controller);
+            return io::BuildScenario(s).simulator->tracking_point();  // the built controller's
           },
-          "[m] E in the body frame.")
+          "[m] E in the body frame, the point whose errors the run logs (builds the scenario).")
       .def_property_readonly(
           "dt", [](const io::Scenario& s) { return s.simulation.dt; }, "[s]")
       .def(

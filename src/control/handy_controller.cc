@@ -1,5 +1,7 @@
 #include "handy/control/handy_controller.h"
 
+#include <fmt/format.h>
+
 #include "handy/common/error.h"
 #include "handy/guidance/handy_matrix.h"
 
@@ -11,11 +13,11 @@ HandySolution ResolveHandySolution(const VehicleModel& model, const HandyControl
   s.h_E = ControlledAtE(p.task, s.h_OB, p.freed_rotations);
   for (int i = 0; i < 6; ++i) {
     if (p.freed_rotations(i) != 0.0 && (i < 3 || s.h_OB(i) == 0.0)) {
-      throw ConfigError("controller.solution",
-                        std::string(kDofNames[static_cast<size_t>(i)]) +
-                            " cannot compensate: it is not an actuated rotation of this vehicle "
-                            "(actuated: " +
-                            DofListString(s.h_OB) + "; rule 2)");
+      throw DesignRuleError(
+          DesignRule::kRule2, "freed_rotations",
+          fmt::format("{} cannot compensate: it is not an actuated rotation of this vehicle "
+                      "(actuated: {}; rule 2)",
+                      kDofNames[static_cast<size_t>(i)], DofListString(s.h_OB)));
     }
   }
   if (p.freed_rotations.isZero()) {
@@ -31,16 +33,7 @@ HandySolution ResolveHandySolution(const VehicleModel& model, const HandyControl
 HandyController::HandyController(std::shared_ptr<const VehicleModel> model,
                                  const HandyControllerParams& p)
     : model_(std::move(model)), params_(p) {
-  for (const auto* g : {&p.K, &p.Kp, &p.Ki}) {
-    const char* key = g == &p.K ? "controller.K" : (g == &p.Kp ? "controller.Kp" : "controller.Ki");
-    if (!g->allFinite() || !(g->array() >= 0.0).all()) {
-      throw ConfigError(key, "expected finite gains >= 0");
-    }
-  }
-  if (!(p.K.array() > 0.0).all() || !(p.Kp.array() > 0.0).all()) {  // NaN fails too
-    throw ConfigError(!(p.K.array() > 0.0).all() ? "controller.K" : "controller.Kp",
-                      "gains must be strictly positive (paper section 3.1)");
-  }
+  ValidateFields(p);  // gains > 0 (Ki >= 0: paper section 3.1), finite E, task a 0/1 mask
   solution_ = ResolveHandySolution(*model_, p);
   guidance_ = KinematicGuidance(p.tracking_point, solution_.H, solution_.h_E, p.Kp, p.Ki);
   allocator_ = ThrustAllocator(model_->params().thrusters);

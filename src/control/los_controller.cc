@@ -1,5 +1,7 @@
 #include "handy/control/los_controller.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -14,11 +16,11 @@ Eigen::Matrix4d ActuatedInverseInertia(const VehicleModel& model, const char* co
   const DofMask h = ActuatedDofs(model.B());
   for (int k : kBaselineActuated) {
     if (h(k) == 0.0) {
-      throw ConfigError("vehicle.thrusters",
-                        std::string("the ") + controller_name +
-                            " baseline needs thrusters that actuate surge, heave, roll and yaw "
-                            "independently; this vehicle actuates " +
-                            DofListString(h));
+      throw ConfigError("thrusters",
+                        fmt::format("the {} baseline needs thrusters that actuate surge, heave, "
+                                    "roll and yaw independently; this vehicle actuates {}",
+                                    controller_name, DofListString(h)),
+                        ConfigSubject::kVehicle);
     }
   }
   Eigen::Matrix4d A;
@@ -29,18 +31,8 @@ Eigen::Matrix4d ActuatedInverseInertia(const VehicleModel& model, const char* co
 }
 
 void ValidateLosParams(const LosParams& p) {
-  if (!p.tracking_point.allFinite()) {
-    throw ConfigError("controller.tracking_point", "expected finite values [m]");
-  }
-  ValidateLosGuidanceParams(p.guidance);
-  RequirePositive(p.surge_bandwidth, "controller.surge_bandwidth", "rad/s");
-  RequireNonNegative(p.surge_integral, "controller.surge_integral", "1/s^2");
-  RequirePositive(p.heave_bandwidth, "controller.heave_bandwidth", "rad/s");
-  RequireNonNegative(p.heave_integral, "controller.heave_integral", "1/s^2");
-  RequirePositive(p.roll_bandwidth, "controller.roll_bandwidth", "rad/s");
-  RequirePositive(p.roll_damping, "controller.roll_damping", "-");
-  RequirePositive(p.yaw_bandwidth, "controller.yaw_bandwidth", "rad/s");
-  RequirePositive(p.yaw_damping, "controller.yaw_damping", "-");
+  ValidateFields(p);
+  ValidateLosGuidanceParams(p.guidance);  // its cross-field conditions
 }
 
 LosController::LosController(std::shared_ptr<const VehicleModel> model,

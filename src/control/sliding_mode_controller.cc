@@ -17,47 +17,27 @@ double Sat(double x) noexcept { return x > 1.0 ? 1.0 : (x < -1.0 ? -1.0 : x); }
 }  // namespace
 
 SmcYawSurface YawSurfaceByPolePlacement(double omega, double U, double x_E, double c_v) {
-  RequirePositive(omega, "controller.yaw_pole", "rad/s");
-  RequirePositive(U, "controller.design_speed", "m/s");
+  RequireNumber("yaw_pole", omega, Positive("rad/s"));
+  RequireNumber("design_speed", U, Positive("m/s"));
   SmcYawSurface s;
   s.c_v = c_v;
   const double a = 1.0 + c_v * x_E;
   if (!(a > 0.0)) {
-    throw ConfigError("controller.yaw_cv",
+    throw ConfigError("yaw_cv",
                       "expected 1 + c_v x_E > 0 (otherwise G is singular or the surface unstable)");
   }
   s.c_I = a * omega * omega * omega / U;
   s.c_y = (3.0 * a * omega * omega - s.c_I * x_E) / U;
   s.c_psi = 3.0 * a * omega - c_v * U - s.c_y * x_E;
   if (!(s.c_psi > 0.0)) {
-    throw ConfigError("controller.yaw_pole",
+    throw ConfigError("yaw_pole",
                       "the triple pole at -omega gives c_psi <= 0 for this c_v and speed: lower "
                       "yaw_cv or yaw_pole (baselines.md section 2.3)");
   }
   return s;
 }
 
-void ValidateSmcParams(const SmcParams& p) {
-  if (!p.tracking_point.allFinite()) {
-    throw ConfigError("controller.tracking_point", "expected finite values [m]");
-  }
-  RequirePositive(p.surge_lambda, "controller.surge_lambda", "1/s");
-  RequirePositive(p.heave_lambda, "controller.heave_lambda", "1/s");
-  RequirePositive(p.roll_lambda, "controller.roll_lambda", "1/s");
-  RequirePositive(p.yaw_pole, "controller.yaw_pole", "rad/s");
-  RequirePositive(p.design_speed, "controller.design_speed", "m/s");
-  if (!std::isfinite(p.yaw_cv))
-    throw ConfigError("controller.yaw_cv", "expected a finite value [rad/m]");
-  RequirePositive(p.lateral_saturation, "controller.lateral_saturation", "m");
-  if (!(p.min_lateral_speed >= 0.0) || !std::isfinite(p.min_lateral_speed)) {
-    throw ConfigError("controller.min_lateral_speed", "expected a finite value >= 0 [m/s]");
-  }
-  for (int i = 0; i < 4; ++i) {
-    const std::string idx = "[" + std::to_string(i) + "]";
-    RequirePositive(p.reaching_gain(i), "controller.reaching_gain" + idx, "acceleration units");
-    RequirePositive(p.boundary_layer(i), "controller.boundary_layer" + idx, "velocity units");
-  }
-}
+void ValidateSmcParams(const SmcParams& p) { ValidateFields(p); }
 
 SlidingModeController::SlidingModeController(std::shared_ptr<const VehicleModel> model,
                                              const SmcParams& p)

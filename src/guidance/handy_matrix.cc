@@ -1,11 +1,14 @@
 #include "handy/guidance/handy_matrix.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/LU>
 #include <cmath>
 #include <sstream>
 
 #include "handy/common/error.h"
 #include "handy/kinematics/kinematics.h"
+#include "handy/model/stability.h"
 
 namespace handy {
 namespace {
@@ -17,7 +20,7 @@ const char* AxisCoord(int k) { return k == 0 ? "e_x" : (k == 1 ? "e_y" : "e_z");
 void CheckBinary(const DofMask& h, const char* name) {
   for (int i = 0; i < 6; ++i) {
     if (h(i) != 0.0 && h(i) != 1.0) {
-      throw ConfigError(name, "a DOF mask holds only 0 or 1, got " + std::to_string(h(i)));
+      throw ConfigError(name, fmt::format("a DOF mask holds only 0 or 1, got {}", h(i)));
     }
   }
 }
@@ -41,91 +44,87 @@ Matrix6 HandyMatrixAlgorithm1(const DofMask& h_OB, const DofMask& h_E, const Vec
   return H;
 }
 
+std::optional<CompensationObstacle> FindCompensationObstacle(int rot, int j, const Vector3& E) {
+  const int k = LeverAxis(rot, j);
+  if (k < 0) {
+    return CompensationObstacle{
+        DesignRule::kRule3,
+        fmt::format("rule 3 (section 4.3): {} cannot compensate {}, the translation along its "
+                    "own axis",
+                    Dof(rot), Dof(j))};
+  }
+  if (E(k) == 0.0) {
+    return CompensationObstacle{
+        DesignRule::kRule1,
+        fmt::format("rule 1 (section 4.3, full form): {} produces {} at E only through the lever "
+                    "arm {}, and {} = 0 (E lies in the plane through the {} axis that kills it)",
+                    Dof(rot), Dof(j), AxisCoord(k), AxisCoord(k), Dof(rot))};
+  }
+  return std::nullopt;
+}
+
 void CheckDesignRules(const DofMask& h_OB, const DofMask& h_E, const Vector3& E) {
   CheckBinary(h_OB, "h_OB");
   CheckBinary(h_E, "h_E");
   if (!E.allFinite()) throw ConfigError("tracking_point", "expected finite coordinates");
   if (E.isZero(0.0)) {
-    throw ConfigError("tracking_point",
-                      "rule 1 (section 4.3): the tracking point E must differ "
-                      "from the body origin O_B, but E = [0, 0, 0]");
+    throw DesignRuleError(DesignRule::kRule1, "tracking_point",
+                          "rule 1 (section 4.3): the tracking point E must differ "
+                          "from the body origin O_B, but E = [0, 0, 0]");
   }
   std::vector<int> missing, freed;
   for (int i = 0; i < 6; ++i) {
     const bool act = On(h_OB, i), ctl = On(h_E, i);
     if (ctl && !act && i >= 3) {
-      throw ConfigError("h_E", "rule 2 (section 4.3): only linear velocities can be compensated; " +
-                                   Dof(i) + " is required at E but not actuated");
+      throw DesignRuleError(DesignRule::kRule2, "h_E",
+                            "rule 2 (section 4.3): only linear velocities can be compensated; " +
+                                Dof(i) + " is required at E but not actuated");
     }
     if (act && !ctl && i < 3) {
-      throw ConfigError("h_E",
-                        "rule 2 (section 4.3): only angular velocities compensate; the "
-                        "actuated translation " +
-                            Dof(i) + " must stay controlled at E");
+      throw DesignRuleError(DesignRule::kRule2, "h_E",
+                            "rule 2 (section 4.3): only angular velocities compensate; the "
+                            "actuated translation " +
+                                Dof(i) + " must stay controlled at E");
     }
     if (ctl && !act) missing.push_back(i);
     if (act && !ctl) freed.push_back(i);
   }
-  // Which freed rotation can produce which missing translation at E.
-  auto reason = [&](int rot, int j) -> std::string {
-    const int a = rot - 3;
-    if (j == a) {
-      return "rule 3 (section 4.3): " + Dof(j) + " cannot be compensated by " + Dof(rot) +
-             ", the rotation about the same axis";
+  // Every freed rotation must produce some missing translation at E, and every missing
+  // translation must be produced by some freed rotation; else the first obstacle found.
+  auto check = [&E](int rot, const std::vector<int>& partners, bool rotation_first) {
+    std::optional<CompensationObstacle> first;
+    for (int other : partners) {
+      const auto o = rotation_first ? FindCompensationObstacle(rot, other, E)
+                                    : FindCompensationObstacle(other, rot, E);
+      if (!o) return std::optional<CompensationObstacle>();
+      if (!first) first = o;
     }
-    const int k = 3 - a - j;
-    if (E(k) == 0.0) {
-      return std::string("rule 1 (section 4.3, full form): ") + Dof(rot) + " produces " + Dof(j) +
-             " at E only through the lever arm " + AxisCoord(k) + ", and " + AxisCoord(k) +
-             " = 0 (E lies in the plane through the " + Dof(rot) + " axis that kills it)";
-    }
-    return {};
+    return first;
   };
   for (int rot : freed) {
-    std::string why;
-    bool ok = false;
-    for (int j : missing) {
-      const std::string r = reason(rot, j);
-      if (r.empty())
-        ok = true;
-      else if (why.empty())
-        why = r;
+    if (missing.empty()) {
+      throw DesignRuleError(DesignRule::kOneRotationPerTranslation, "h_E",
+                            Dof(rot) +
+                                " is actuated but freed from control at E while no "
+                                "translation needs compensating");
     }
-    if (!ok) {
-      if (missing.empty()) {
-        throw ConfigError("h_E", Dof(rot) +
-                                     " is actuated but freed from control at E while no "
-                                     "translation needs compensating");
-      }
-      throw ConfigError("h_E", why);
-    }
+    if (const auto o = check(rot, missing, true)) throw DesignRuleError(o->rule, "h_E", o->message);
   }
   for (int j : missing) {
-    std::string why;
-    bool ok = false;
-    for (int rot : freed) {
-      const std::string r = reason(rot, j);
-      if (r.empty())
-        ok = true;
-      else if (why.empty())
-        why = r;
+    if (freed.empty()) {
+      throw DesignRuleError(DesignRule::kRule2, "h_E",
+                            Dof(j) +
+                                " is required at E but not actuated, and no actuated "
+                                "rotation is freed to compensate it (rule 2: a missing "
+                                "translation needs an angular velocity)");
     }
-    if (!ok) {
-      if (freed.empty()) {
-        throw ConfigError("h_E", Dof(j) +
-                                     " is required at E but not actuated, and no actuated "
-                                     "rotation is freed to compensate it (rule 2: a missing "
-                                     "translation needs an angular velocity)");
-      }
-      throw ConfigError("h_E", why);
-    }
+    if (const auto o = check(j, freed, false)) throw DesignRuleError(o->rule, "h_E", o->message);
   }
   if (freed.size() != missing.size()) {
-    throw ConfigError("h_E",
-                      "a solution frees exactly one actuated rotation per missing "
-                      "translation: " +
-                          std::to_string(freed.size()) + " freed for " +
-                          std::to_string(missing.size()) + " missing");
+    throw DesignRuleError(DesignRule::kOneRotationPerTranslation, "h_E",
+                          fmt::format("a solution frees exactly one actuated rotation per missing "
+                                      "translation: {} freed for {} missing",
+                                      freed.size(), missing.size()));
   }
 }
 
@@ -141,9 +140,10 @@ Matrix6 ExactHandyMatrix(const DofMask& h_OB, const DofMask& h_E, const Vector3&
     if (On(h_OB, i)) cols.push_back(i);
   }
   if (rows.size() != cols.size()) {
-    throw ConfigError("h_E", "the exact H needs as many DOFs controlled at E (" +
-                                 std::to_string(rows.size()) + ") as actuated (" +
-                                 std::to_string(cols.size()) + ")");
+    throw DesignRuleError(DesignRule::kOneRotationPerTranslation, "h_E",
+                          fmt::format("the exact H needs as many DOFs controlled at E ({}) as "
+                                      "actuated ({})",
+                                      rows.size(), cols.size()));
   }
   const auto n = static_cast<Eigen::Index>(rows.size());
   const Matrix6 T = TrackingTransform(E);
@@ -153,10 +153,10 @@ Matrix6 ExactHandyMatrix(const DofMask& h_OB, const DofMask& h_E, const Vector3&
       A(r, c) = T(rows[static_cast<size_t>(r)], cols[static_cast<size_t>(c)]);
   Eigen::FullPivLU<decltype(A)> lu(A);
   if (lu.rank() < n) {
-    throw ConfigError("tracking_point",
-                      "rule 1: the actuated DOFs cannot produce the DOFs "
-                      "controlled at E from this tracking point (the restricted "
-                      "T is singular)");
+    throw DesignRuleError(DesignRule::kRule1, "tracking_point",
+                          "rule 1: the actuated DOFs cannot produce the DOFs "
+                          "controlled at E from this tracking point (the restricted "
+                          "T is singular)");
   }
   const auto A_inv = lu.inverse();
   Matrix6 G = Matrix6::Zero();  // nu_c = G nu~_E
@@ -215,6 +215,34 @@ std::string DofListString(const DofMask& mask) {
     }
   }
   return s.empty() ? "none" : s;
+}
+
+}  // namespace handy
+
+namespace handy {
+
+std::string SolutionName(const DofMask& freed) {
+  std::string s;
+  for (int i : {kYaw, kPitch, kRoll}) {
+    if (freed(i) != 0.0) s += (s.empty() ? "" : "+") + std::string(kDofNames[i]);
+  }
+  return s.empty() ? "none" : s;
+}
+
+DofMask ParseSolutionName(const std::string& name, const std::string& key) {
+  if (name == "none") return DofMask::Zero();
+  DofMask freed;
+  try {
+    freed = ParseDofList(name, key);
+  } catch (const ConfigError& e) {
+    throw ConfigError(key, fmt::format("{}, or none; got '{}'", e.message(), name));
+  }
+  if (freed.head<3>().any()) {  // a solution frees rotations only (paper section 4)
+    throw ConfigError(key, fmt::format("expected rotations (roll, yaw, pitch, or a '+'-joined "
+                                       "set) or none, got '{}'",
+                                       name));
+  }
+  return freed;
 }
 
 }  // namespace handy

@@ -16,7 +16,11 @@ Vector6 TrackingError(const Reference& ref, const Vector6& eta, const Vector3& E
 
 Vector6 TrackingError(const Reference& ref, const Vector6& eta, const EulerTrig& c,
                       const Vector3& E) noexcept {
-  Vector6 e = ref.eta - TrackingPointPose(eta, c, E);
+  return TrackingErrorOf(ref, TrackingPointPose(eta, c, E));
+}
+
+Vector6 TrackingErrorOf(const Reference& ref, const Vector6& eta_E) noexcept {
+  Vector6 e = ref.eta - eta_E;
   for (int i = 3; i < 6; ++i) e(i) = Ssa(e(i));
   return e;
 }

@@ -10,21 +10,12 @@
 namespace handy {
 
 void ValidateLosGuidanceParams(const LosGuidanceParams& p) {
-  RequirePositive(p.lookahead, "controller.lookahead", "m");
-  RequirePositive(p.vertical_lookahead, "controller.vertical_lookahead", "m");
-  RequireNonNegative(p.speed_gain, "controller.speed_gain", "m/s");
-  RequirePositive(p.speed_lookahead, "controller.speed_lookahead", "m");
-  RequireNonNegative(p.ilos_gain, "controller.ilos_gain", "m/s");
-  RequireNonNegative(p.alos_gain, "controller.alos_gain", "rad/(m s)");
-  RequirePositive(p.alos_bound, "controller.alos_bound", "rad");
-  RequireNonNegative(p.vertical_integral_gain, "controller.vertical_integral_gain", "m/s");
-  RequireNonNegative(p.min_speed, "controller.min_speed", "m/s");
-  RequirePositive(p.max_speed, "controller.max_speed", "m/s");
-  if (!(p.min_speed <= p.max_speed)) {
-    throw ConfigError("controller.min_speed", "expected min_speed <= max_speed");
+  ValidateFields(p);
+  if (!(p.min_speed <= p.max_speed)) {  // finite-first: NaN fails
+    throw ConfigError("min_speed", "expected min_speed <= max_speed");
   }
   if (!(p.alos_bound < 0.5 * kPi)) {
-    throw ConfigError("controller.alos_bound", "expected a bound below pi/2 [rad]");
+    throw ConfigError("alos_bound", "expected a bound below pi/2 [rad]");
   }
 }
 
@@ -32,9 +23,10 @@ LosGuidance::LosGuidance(std::shared_ptr<const Path> path, const Vector3& E,
                          const LosGuidanceParams& p)
     : path_(std::move(path)), E_(E), params_(p) {
   if (!path_ || path_->segments().empty()) {
-    throw ConfigError("trajectory", "the LOS guidance needs a path with at least one segment");
+    throw ConfigError("", "the LOS guidance needs a path with at least one segment",
+                      ConfigSubject::kTrajectory);
   }
-  if (!E_.allFinite()) throw ConfigError("controller.tracking_point", "expected finite values [m]");
+  if (!E_.allFinite()) throw ConfigError("tracking_point", "expected finite values [m]");
   ValidateLosGuidanceParams(params_);
 }
 

@@ -51,17 +51,11 @@ void CheckMask(const DofMask& h, const char* key) {
   }
 }
 
-// Why rotation `rot` cannot compensate translation `j` (empty when it can), rules 3 and 1.
+// Why rotation `rot` cannot compensate translation `j` (empty when it can): rules 3 and 1,
+// as the checker has them (FindCompensationObstacle).
 std::string PairObstacle(int rot, int j, const Vector3& E) {
-  const int k = LeverAxis(rot, j);
-  if (k < 0) {
-    return Dof(rot) + ": rule 3 (the rotation about the " + Dof(j) + " axis itself)";
-  }
-  if (E(k) == 0.0) {
-    return Dof(rot) + ": rule 1 (it produces " + Dof(j) + " at E only through the lever arm " +
-           Coord(k) + ", and " + Coord(k) + " = 0)";
-  }
-  return {};
+  const auto o = FindCompensationObstacle(rot, j, E);
+  return o ? Dof(rot) + ": " + o->message : std::string();
 }
 
 // [S(E)]_(rows, cols): the velocity at E along the missing translations per unit rate of the
@@ -116,14 +110,7 @@ Solution BuildSolution(const DofMask& h_OB, const DofMask& task, const Vector3& 
 
 }  // namespace
 
-std::string Solution::Name() const {
-  std::string s;
-  for (const auto& p : pairs) {
-    if (!s.empty()) s += "+";
-    s += Dof(p.rotation);
-  }
-  return s.empty() ? "none" : s;
-}
+std::string Solution::Name() const { return SolutionName(freed); }
 
 std::string Solution::Describe() const {
   std::string s = "solution '" + Name() + "':";
@@ -375,7 +362,7 @@ DofMask SelectSolution(const SolutionSet& set, const std::string& name, const st
     }
     return s.freed;
   }
-  const DofMask wanted = ParseDofList(name, key);
+  const DofMask wanted = ParseSolutionName(name, key);
   for (const auto& s : set.solutions) {
     if (s.freed == wanted) {
       if (explanation) *explanation = "solution '" + s.Name() + "'";

@@ -3,57 +3,143 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <string_view>
+#include <utility>
 
+#include "handy/actuation/actuation_analysis.h"
 #include "handy/common/angles.h"
-#include "handy/common/error.h"
+#include "handy/common/text.h"
+#include "handy/guidance/handy_matrix.h"
+#include "handy/guidance/solutions.h"
 #include "handy/kinematics/kinematics.h"
 
 namespace handy::io {
 namespace {
 
-/// A core ConfigError ("trajectory.speed: ...") as an error of the scenario file or override.
-[[noreturn]] void Rethrow(const Scenario& s, const ConfigError& e) {
-  if (s.source) throw YamlReader::ErrorAtPath(*s.source, e.key(), e.message());
-  throw InputError("scenario " + s.name, e.key(), e.message());
+/// SimulationConfig's fields (the simulator's error keys) as the scenario's keys.
+constexpr std::pair<std::string_view, std::string_view> kSimulationKeys[] = {
+    {"dt", "simulation.dt"},
+    {"duration", "simulation.duration"},
+    {"eta0", "initial.attitude_deg"},
+    {"nu0", "initial.nu"},
+    {"current_ned", "environment.current"},
+    {"tracking_point", "simulation.tracking_point"},
+};
+
+std::string SimulationKey(const std::string& key) {
+  for (const auto& [field, file_key] : kSimulationKeys)
+    if (key == field) return std::string(file_key);
+  return detail::JoinKey("simulation", key);
+}
+
+/// Every valid solution of this vehicle for the config's task and E.
+SolutionSet HandySolutions(const HandyConfig& c, const VehicleModel& model) {
+  return EnumerateSolutions(AnalyzeActuation(model.B()), c.params.task, c.params.tracking_point);
+}
+
+/// The solution of kind handy: "auto" settled here, once, for the vehicle (docs/vehicles.md).
+ResolvedSolution ResolveSolution(const HandyConfig& c, const VehicleModel& model) {
+  ResolvedSolution r;
+  r.freed = c.solution.freed;
+  if (c.solution.automatic) {
+    r.freed = SelectSolution(HandySolutions(c, model), "auto", "solution", &r.why);
+  }
+  r.name = SolutionName(r.freed);
+  return r;
+}
+
+/// A design rule broken by the solution named, with the solutions that are valid.
+ConfigError WithValidSolutions(const DesignRuleError& e, const HandyConfig& c,
+                               const VehicleModel& model) {
+  // Rule 1 is about where E lies; the other rules about the solution chosen.
+  if (e.rule() == DesignRule::kRule1) return ConfigError("tracking_point", e.message());
+  const SolutionSet set = HandySolutions(c, model);
+  std::vector<std::string> names;
+  for (const auto& s : set.solutions) names.push_back("'" + s.Name() + "'");
+  const std::string valid = names.empty() ? std::string("none") : JoinAnd(names);
+  return ConfigError(
+      "solution",
+      set.no_compensation_needed
+          ? e.message() + "; this vehicle needs no compensation for the task: use 'none'"
+          : e.message() + "; valid for this vehicle, task and tracking point: " + valid);
+}
+
+std::unique_ptr<Controller> BuildHandy(const HandyConfig& c, const ResolvedSolution& solution,
+                                       const std::shared_ptr<const VehicleModel>& model) {
+  HandyControllerParams p = c.params;
+  p.freed_rotations = solution.freed;
+  try {
+    return std::make_unique<HandyController>(model, p);
+  } catch (const DesignRuleError& e) {
+    throw WithValidSolutions(e, c, *model);
+  }
+}
+
+std::unique_ptr<Controller> BuildLos(const LosParams& p, const Trajectory& trajectory,
+                                     const std::shared_ptr<const VehicleModel>& model) {
+  const auto* path = dynamic_cast<const PathTrajectory*>(&trajectory);
+  if (!path) {
+    throw ConfigError("kind",
+                      "the los controller needs a path trajectory "
+                      "(seabed_scan or straight_line)");
+  }
+  return std::make_unique<LosController>(model, std::make_shared<const Path>(path->path()), p);
+}
+
+std::unique_ptr<Controller> BuildOpenLoop(const OpenLoopConfig& c, const VehicleModel& model) {
+  const std::vector<Thruster>& t = model.params().thrusters;
+  const ThrustSchedule& s = c.schedule;
+  if (s.constant && s.steps.size() == 1) {
+    return std::make_unique<OpenLoopController>(t, s.steps[0].forces);
+  }
+  return std::make_unique<OpenLoopController>(t, s.steps);
+}
+
+/// The controller of the scenario, and its solution ("auto" settled).
+std::unique_ptr<Controller> BuildController(const ControllerConfig& config,
+                                            const Trajectory& trajectory,
+                                            const std::shared_ptr<const VehicleModel>& model,
+                                            ResolvedSolution* solution) {
+  solution->name = ControllerSolutionName(config);
+  if (const auto* h = std::get_if<HandyConfig>(&config)) {
+    *solution = ResolveSolution(*h, *model);
+    return BuildHandy(*h, *solution, model);
+  }
+  if (const auto* los = std::get_if<LosParams>(&config)) return BuildLos(*los, trajectory, model);
+  if (const auto* smc = std::get_if<SmcParams>(&config)) {
+    return std::make_unique<SlidingModeController>(model, *smc);
+  }
+  return BuildOpenLoop(std::get<OpenLoopConfig>(config), *model);
 }
 
 }  // namespace
 
-std::unique_ptr<Trajectory> BuildTrajectory(const Scenario& s) {
-  const TrajectoryConfig& t = s.trajectory;
-  try {
-    if (t.kind == "straight_line") {
-      StraightLineParams p;
-      p.length = t.length;
-      p.speed = t.speed;
-      p.depth = t.depth;
-      p.start = t.start;
-      p.heading = Rad(t.heading_deg);
-      p.ramp_time = t.ramp_time;
-      return MakeStraightLine(p);
-    }
-    if (t.kind != "seabed_scan")
-      throw ConfigError("trajectory.kind", "unknown kind '" + t.kind + "'");
-    SeabedScanParams p;
-    p.rails = t.rails;
-    p.rail_length = t.rail_length;
-    p.turn_radius = t.turn_radius;
-    p.speed = t.speed;
-    p.depth = t.depth;
-    p.start = t.start;
-    p.heading = Rad(t.heading_deg);
-    p.first_turn_starboard = t.first_turn_starboard;
-    p.junctions = t.junctions == "eased" ? Junctions::kEased : Junctions::kArc;
-    p.easement_length = t.easement_length;
-    p.ramp_time = t.ramp_time;
-    return MakeSeabedScan(p);
-  } catch (const ConfigError& e) {
-    Rethrow(s, e);
+InputError ScenarioInputError(const Scenario& s, const std::string& section, const ConfigError& e) {
+  std::string key;
+  switch (e.subject()) {
+    case ConfigSubject::kVehicle:
+      key = detail::JoinKey("vehicle", e.key());
+      break;
+    case ConfigSubject::kTrajectory:
+      key = detail::JoinKey("trajectory", e.key());
+      break;
+    case ConfigSubject::kParams:
+      key = section == "simulation" ? SimulationKey(e.key()) : detail::JoinKey(section, e.key());
+      break;
   }
+  if (s.source) return YamlReader::ErrorAtPath(*s.source, key, e.message());
+  return InputError("scenario " + s.name, key, e.message());
 }
 
-double RunDuration(const Scenario& s, const Trajectory& trajectory) {
-  return s.simulation.duration ? *s.simulation.duration : trajectory.duration();
+std::unique_ptr<Trajectory> BuildTrajectory(const Scenario& s) {
+  try {
+    if (const auto* scan = std::get_if<SeabedScanParams>(&s.trajectory)) {
+      return MakeSeabedScan(*scan);
+    }
+    return MakeStraightLine(std::get<StraightLineParams>(s.trajectory));
+  } catch (const ConfigError& e) {
+    throw ScenarioInputError(s, "trajectory", e);
+  }
 }
 
 BuiltScenario BuildScenario(const Scenario& s) {
@@ -66,44 +152,43 @@ BuiltScenario BuildScenario(const Scenario& s) {
   }
   b.trajectory = BuildTrajectory(s);
   try {
-    b.solution = ResolveSolution(s.controller, *b.model);
-    ControllerConfig config = s.controller;
-    if (config.kind == "handy" && config.handy_solution == "auto") {
-      config.handy_solution = b.solution.name;  // the controller is built with the one picked
-      config.handy.freed_rotations = b.solution.freed;
-    }
-    b.controller = BuildController(config, {b.model, b.trajectory.get(), s.simulation.dt});
-
-    SimulationConfig& c = b.sim;
-    c.dt = s.simulation.dt;
-    c.duration = RunDuration(s, *b.trajectory);
-    if (s.simulation.metrics_from >= c.duration) {
-      throw ConfigError("simulation.metrics_from",
-                        fmt::format("expected a time before the end of the run ({} s), got {} s",
-                                    c.duration, s.simulation.metrics_from));
-    }
-    const double dir = Rad(s.environment.current_direction_deg);
-    c.current_ned = s.environment.current_speed * Vector3(std::cos(dir), std::sin(dir), 0.0);
-    c.tracking_point = ControllerTrackingPoint(s.controller);
-
-    // E on the reference's first point (plus the offset), attitude relative to its yaw.
-    const Reference ref0 = b.trajectory->Evaluate(0.0);
-    const Vector3 p_E = ref0.eta.head<3>() + s.initial.E_offset;
-    const Vector3 attitude(Rad(s.initial.attitude_deg.x()), Rad(s.initial.attitude_deg.y()),
-                           ref0.eta(5) + Rad(s.initial.attitude_deg.z()));
-    c.eta0 = BodyPoseFromTrackingPoint(p_E, attitude, *c.tracking_point);
-    if (s.initial.nu) {
-      c.nu0 = *s.initial.nu;
-    } else {
-      c.nu0.setZero();
-      // Surge at the reference's initial speed: the path speed, or rest with a start ramp.
-      c.nu0(0) = s.trajectory.ramp_time > 0.0 ? 0.0 : s.trajectory.speed;
-    }
-    // The simulator's own checks (time step against the duration and the step limit, the
-    // initial state), so that a study or sweep finds them before anything runs.
-    const Simulator check(*b.model, *b.controller, *b.trajectory, c);
+    b.controller = BuildController(s.controller, *b.trajectory, b.model, &b.solution);
   } catch (const ConfigError& e) {
-    Rethrow(s, e);
+    throw ScenarioInputError(s, "controller", e);
+  }
+
+  SimulationConfig& c = b.sim;
+  c.dt = s.simulation.dt;
+  c.duration = s.simulation.duration.value_or(b.trajectory->duration());
+  if (s.simulation.metrics_from >= c.duration) {
+    throw YamlReader::ErrorAtPath(
+        *s.source, "simulation.metrics_from",
+        fmt::format("expected a time before the end of the run ({} s), got {} s", c.duration,
+                    s.simulation.metrics_from));
+  }
+  const double dir = Rad(s.environment.current.direction_deg);
+  c.current_ned = s.environment.current.speed * Vector3(std::cos(dir), std::sin(dir), 0.0);
+  c.tracking_point = s.simulation.tracking_point;
+  const Vector3 E = c.tracking_point.value_or(b.controller->tracking_point());
+
+  // E on the reference's first point (plus the offset), attitude relative to its yaw.
+  const Reference ref0 = b.trajectory->Evaluate(0.0);
+  const Vector3 p_E = ref0.eta.head<3>() + s.initial.E_offset;
+  const Vector3 attitude(Rad(s.initial.attitude_deg.x()), Rad(s.initial.attitude_deg.y()),
+                         ref0.eta(5) + Rad(s.initial.attitude_deg.z()));
+  c.eta0 = BodyPoseFromTrackingPoint(p_E, attitude, E);
+  if (s.initial.nu) {
+    c.nu0 = *s.initial.nu;
+  } else {
+    // Surge at the reference's initial speed (the path speed, or rest with a start ramp).
+    c.nu0.setZero();
+    c.nu0(kSurge) =
+        std::visit([](const auto& t) { return t.ramp_time > 0.0 ? 0.0 : t.speed; }, s.trajectory);
+  }
+  try {
+    b.simulator = std::make_unique<Simulator>(*b.model, *b.controller, *b.trajectory, b.sim);
+  } catch (const ConfigError& e) {
+    throw ScenarioInputError(s, "simulation", e);
   }
   return b;
 }

@@ -191,8 +191,8 @@ ordered_json RunJson(const ReplayRun& r) {
   j["duration"] = r.duration;
   j["t_end"] = r.t.back();
   j["vehicle"] = {{"name", p.name}, {"thrusters", thrusters}};
-  j["current"] = {{"speed", r.scenario.environment.current_speed},
-                  {"direction_deg", r.scenario.environment.current_direction_deg}};
+  j["current"] = {{"speed", r.scenario.environment.current.speed},
+                  {"direction_deg", r.scenario.environment.current.direction_deg}};
   const size_t k = p.thrusters.size();
   j["series"] = {{"t", PackSeries<double>(r.t, 1)},
                  {"pose", PackSeries<double>(r.pose, 6)},
@@ -271,7 +271,7 @@ ReplayRun LoadReplayRun(const fs::path& folder, const std::string& label) {
 
   // The whole reference path, from the scenario's own trajectory.
   const std::unique_ptr<Trajectory> trajectory = BuildTrajectory(r.scenario);
-  r.duration = RunDuration(r.scenario, *trajectory);
+  r.duration = r.scenario.simulation.duration.value_or(trajectory->duration());
   const auto steps = static_cast<long>(std::ceil(r.duration / kReferenceStep - 1e-9));
   for (long k = 0; k <= steps; ++k) {
     const Reference ref = trajectory->Evaluate(std::min(double(k) * kReferenceStep, r.duration));

@@ -12,7 +12,7 @@
 #include "handy/common/error.h"
 #include "handy/io/builder.h"
 #include "handy/io/interrupt.h"
-#include "handy/kinematics/kinematics.h"
+#include "handy/io/resolved_scenario.h"
 
 #include "batch_common.h"
 
@@ -44,32 +44,27 @@ const char* StatusName(SimulationStatus status) noexcept {
 
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   BuiltScenario b = BuildScenario(scenario);
+  Simulator& sim = *b.simulator;
   RunResult r;
   r.scenario = scenario.name;
-  r.controller = scenario.controller.kind;
+  r.controller = ControllerKind(scenario.controller);
   r.solution = b.solution.name;
   r.solution_why = b.solution.why;
   r.dt = b.sim.dt;
-  r.tracking_point = *b.sim.tracking_point;
+  r.tracking_point = sim.tracking_point();
   for (const Thruster& t : b.model->params().thrusters) r.thruster_names.push_back(t.name);
   if (options.resolved_yaml) r.resolved_yaml = ResolvedScenarioYaml(scenario, b);
 
-  std::unique_ptr<Simulator> sim;
-  try {
-    sim = std::make_unique<Simulator>(*b.model, *b.controller, *b.trajectory, b.sim);
-  } catch (const ConfigError& e) {
-    throw YamlReader::ErrorAtPath(*scenario.source, e.key(), e.message());
-  }
-  r.samples.reserve(static_cast<size_t>(sim->num_steps()) + 1);
-  ProgressData pd{&options, sim->duration()};
+  r.samples.reserve(static_cast<size_t>(sim.num_steps()) + 1);
+  ProgressData pd{&options, sim.duration()};
   const auto start = std::chrono::steady_clock::now();
-  r.status = sim->Run(&r.samples, options.progress || TestPauseSet("run") ? ProgressThunk : nullptr,
-                      &pd, options.stop);
+  r.status = sim.Run(&r.samples, options.progress || TestPauseSet("run") ? ProgressThunk : nullptr,
+                     &pd, options.stop);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!r.finished()) r.message = sim->message();
+  if (!r.finished()) r.message = sim.message();
   r.metrics = ComputeMetrics(r.samples, r.dt, scenario.simulation.metrics_from);
-  r.metrics.steps = sim->step_index();
-  r.metrics.sim_time_s = sim->time();
+  r.metrics.steps = sim.step_index();
+  r.metrics.sim_time_s = sim.time();
   r.steps_per_second =
       r.wall_time_s > 0.0 ? static_cast<double>(r.metrics.steps) / r.wall_time_s : 0.0;
   return r;
@@ -100,8 +95,7 @@ void WriteTimeseriesCsv(const RunResult& r, const fs::path& file) {
     for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.nu(i));
     for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.ref.eta(i));
     for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.error(i));
-    const Vector6 eta_E = TrackingPointPose(s.eta, EulerTrig(s.eta.tail<3>()), r.tracking_point);
-    for (int i = 0; i < 3; ++i) fmt::format_to(out, ",{}", eta_E(i));
+    for (int i = 0; i < 3; ++i) fmt::format_to(out, ",{}", s.eta_E(i));
     for (Eigen::Index k = 0; k < s.control.u.size(); ++k)
       fmt::format_to(out, ",{}", s.control.u(k));
     for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.control.tau(i));
@@ -128,21 +122,7 @@ std::string MetricsJson(const RunResult& r) {
   j["wall_time_s"] = r.wall_time_s;
   j["metrics_from_s"] = m.from_s;
   j["steps_per_second"] = r.steps_per_second;
-  j["max_abs_e_x_m"] = m.max_abs_e_x_m;
-  j["max_abs_e_y_m"] = m.max_abs_e_y_m;
-  j["max_abs_e_z_m"] = m.max_abs_e_z_m;
-  j["rms_e_x_m"] = m.rms_e_x_m;
-  j["rms_e_y_m"] = m.rms_e_y_m;
-  j["rms_e_z_m"] = m.rms_e_z_m;
-  j["max_abs_e_psi_deg"] = m.max_abs_e_psi_deg;
-  j["max_abs_phi_deg"] = m.max_abs_phi_deg;
-  j["max_abs_theta_deg"] = m.max_abs_theta_deg;
-  j["max_thruster_force_N"] = m.max_thruster_force_N;
-  j["thrust_effort_N2s"] = m.thrust_effort_N2s;
-  j["final_e_x_m"] = m.final_e_x_m;
-  j["final_e_y_m"] = m.final_e_y_m;
-  j["final_e_z_m"] = m.final_e_z_m;
-  j["final_e_psi_deg"] = m.final_e_psi_deg;
+  for (const MetricField& f : kMetricFields) j[std::string(f.key)] = f.Value(m);
   return j.dump(2) + "\n";
 }
 

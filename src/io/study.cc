@@ -267,28 +267,28 @@ std::string ComparisonMarkdown(const Study& study, const StudyResult& result) {
       "tracking point E (e = eta_d - eta_E); peak roll and pitch are the vehicle's attitude.\n\n",
       study.file, result.runs.size(), n_finished,
       result.ok() ? "every run as expected" : "SOME RUNS FAILED", result.wall_time_s);
-  md +=
-      "| run | controller | status | peak e_x [mm] | peak e_y [mm] | peak e_z [mm] | "
-      "RMS e_x [mm] | RMS e_y [mm] | RMS e_z [mm] | peak yaw error [deg] | peak roll [deg] | "
-      "peak pitch [deg] | peak thrust [N] | thrust effort [N^2 s] | simulated [s] | "
-      "wall time [s] |\n";
-  md += "|---|---|---|";
-  for (int k = 0; k < 13; ++k) md += "---:|";  // numbers right-aligned
+  md += "| run | controller | status |";
+  size_t columns = 0;
+  for (const MetricField& f : kMetricFields) {
+    if (!(f.shown & kInTables)) continue;
+    md += fmt::format(" {} |", f.Heading());
+    ++columns;
+  }
+  md += " simulated [s] | wall time [s] |\n|---|---|---|";
+  columns += 2;
+  for (size_t k = 0; k < columns; ++k) md += "---:|";  // numbers right-aligned
   md += "\n";
   for (const StudyRunOutcome& o : result.runs) {
     md += fmt::format("| {} | {} | {} |", o.label, ControllerText(o), o.StatusText());
     if (!o.simulated) {
-      for (int k = 0; k < 13; ++k) md += " - |";
+      for (size_t k = 0; k < columns; ++k) md += " - |";
       md += "\n";
       continue;
     }
     const Metrics& m = o.result.metrics;
-    md += fmt::format(" {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                      Num(1e3 * m.max_abs_e_x_m), Num(1e3 * m.max_abs_e_y_m),
-                      Num(1e3 * m.max_abs_e_z_m), Num(1e3 * m.rms_e_x_m), Num(1e3 * m.rms_e_y_m),
-                      Num(1e3 * m.rms_e_z_m), Num(m.max_abs_e_psi_deg), Num(m.max_abs_phi_deg),
-                      Num(m.max_abs_theta_deg), Num(m.max_thruster_force_N),
-                      Num(m.thrust_effort_N2s, 1), Num(m.sim_time_s), Num(o.result.wall_time_s));
+    for (const MetricField& f : kMetricFields)
+      if (f.shown & kInTables) md += fmt::format(" {} |", Num(f.Scaled(m), f.decimals));
+    md += fmt::format(" {} | {} |\n", Num(m.sim_time_s), Num(o.result.wall_time_s));
   }
   std::string failures, notes;
   for (const StudyRunOutcome& o : result.runs) {
@@ -346,17 +346,7 @@ std::string ComparisonJson(const Study& study, const StudyResult& result) {
     r["steps"] = sim ? nlohmann::ordered_json(m.steps) : nlohmann::ordered_json();
     r["sim_time_s"] = num(m.sim_time_s);
     r["wall_time_s"] = num(o.result.wall_time_s);
-    r["max_abs_e_x_m"] = num(m.max_abs_e_x_m);
-    r["max_abs_e_y_m"] = num(m.max_abs_e_y_m);
-    r["max_abs_e_z_m"] = num(m.max_abs_e_z_m);
-    r["rms_e_x_m"] = num(m.rms_e_x_m);
-    r["rms_e_y_m"] = num(m.rms_e_y_m);
-    r["rms_e_z_m"] = num(m.rms_e_z_m);
-    r["max_abs_e_psi_deg"] = num(m.max_abs_e_psi_deg);
-    r["max_abs_phi_deg"] = num(m.max_abs_phi_deg);
-    r["max_abs_theta_deg"] = num(m.max_abs_theta_deg);
-    r["max_thruster_force_N"] = num(m.max_thruster_force_N);
-    r["thrust_effort_N2s"] = num(m.thrust_effort_N2s);
+    for (const MetricField& f : kMetricFields) r[std::string(f.key)] = num(f.Value(m));
     j["runs"].push_back(std::move(r));
   }
   return j.dump(2) + "\n";

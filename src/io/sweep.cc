@@ -194,34 +194,24 @@ std::string Num(double x, int decimals = 2) {
   return fmt::format("{:.{}f}", x, decimals);
 }
 
-/// The metrics.json numbers, in its order (src/io/run.cc, MetricsJson).
-struct MetricColumn {
+/// The runs.csv columns of a run before the metrics (kMetricFields).
+struct RunColumn {
   const char* name;
   double (*value)(const SweepRunOutcome&);
 };
-const std::vector<MetricColumn>& MetricColumns() {
-  static const std::vector<MetricColumn> columns = {
-      {"sim_time_s", [](const SweepRunOutcome& o) { return o.metrics.sim_time_s; }},
-      {"wall_time_s", [](const SweepRunOutcome& o) { return o.wall_time_s; }},
-      {"steps_per_second", [](const SweepRunOutcome& o) { return o.steps_per_second; }},
-      {"max_abs_e_x_m", [](const SweepRunOutcome& o) { return o.metrics.max_abs_e_x_m; }},
-      {"max_abs_e_y_m", [](const SweepRunOutcome& o) { return o.metrics.max_abs_e_y_m; }},
-      {"max_abs_e_z_m", [](const SweepRunOutcome& o) { return o.metrics.max_abs_e_z_m; }},
-      {"rms_e_x_m", [](const SweepRunOutcome& o) { return o.metrics.rms_e_x_m; }},
-      {"rms_e_y_m", [](const SweepRunOutcome& o) { return o.metrics.rms_e_y_m; }},
-      {"rms_e_z_m", [](const SweepRunOutcome& o) { return o.metrics.rms_e_z_m; }},
-      {"max_abs_e_psi_deg", [](const SweepRunOutcome& o) { return o.metrics.max_abs_e_psi_deg; }},
-      {"max_abs_phi_deg", [](const SweepRunOutcome& o) { return o.metrics.max_abs_phi_deg; }},
-      {"max_abs_theta_deg", [](const SweepRunOutcome& o) { return o.metrics.max_abs_theta_deg; }},
-      {"max_thruster_force_N",
-       [](const SweepRunOutcome& o) { return o.metrics.max_thruster_force_N; }},
-      {"thrust_effort_N2s", [](const SweepRunOutcome& o) { return o.metrics.thrust_effort_N2s; }},
-      {"final_e_x_m", [](const SweepRunOutcome& o) { return o.metrics.final_e_x_m; }},
-      {"final_e_y_m", [](const SweepRunOutcome& o) { return o.metrics.final_e_y_m; }},
-      {"final_e_z_m", [](const SweepRunOutcome& o) { return o.metrics.final_e_z_m; }},
-      {"final_e_psi_deg", [](const SweepRunOutcome& o) { return o.metrics.final_e_psi_deg; }},
-  };
-  return columns;
+constexpr RunColumn kRunColumns[] = {
+    {"sim_time_s", [](const SweepRunOutcome& o) { return o.metrics.sim_time_s; }},
+    {"wall_time_s", [](const SweepRunOutcome& o) { return o.wall_time_s; }},
+    {"steps_per_second", [](const SweepRunOutcome& o) { return o.steps_per_second; }},
+};
+
+/// The summary key of a metric: in the tables' unit ("max_abs_e_x_m" -> "max_abs_e_x_mm").
+std::string StatKey(const MetricField& f) {
+  const std::string key(f.key);
+  if (f.unit == "mm" && key.size() > 2 && key.compare(key.size() - 2, 2, "_m") == 0) {
+    return key + "m";
+  }
+  return key;
 }
 
 double PeakPositionErrorMm(const Metrics& m) {
@@ -623,20 +613,30 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
   return result;
 }
 
+double SweepQuantity::Value(const Metrics& m) const {
+  return field ? field->Scaled(m) : PeakPositionErrorMm(m);
+}
+
 const std::vector<SweepQuantity>& SweepQuantities() {
-  static const std::vector<SweepQuantity> q = {
-      {"max_abs_e_x_mm", "peak e_x [mm]", [](const Metrics& m) { return 1e3 * m.max_abs_e_x_m; }},
-      {"max_abs_e_y_mm", "peak e_y [mm]", [](const Metrics& m) { return 1e3 * m.max_abs_e_y_m; }},
-      {"max_abs_e_z_mm", "peak e_z [mm]", [](const Metrics& m) { return 1e3 * m.max_abs_e_z_m; }},
-      {"max_abs_e_xyz_mm", "peak position error (largest of x, y, z) [mm]",
-       [](const Metrics& m) { return PeakPositionErrorMm(m); }},
-      {"max_abs_e_psi_deg", "peak yaw error [deg]",
-       [](const Metrics& m) { return m.max_abs_e_psi_deg; }},
-      {"max_abs_phi_deg", "peak roll [deg]", [](const Metrics& m) { return m.max_abs_phi_deg; }},
-      {"max_thruster_force_N", "peak thrust [N]",
-       [](const Metrics& m) { return m.max_thruster_force_N; }},
-  };
+  static const std::vector<SweepQuantity> q = [] {
+    std::vector<SweepQuantity> list;
+    for (const MetricField& f : kMetricFields) {
+      if (!(f.shown & kInSummaries)) continue;
+      list.push_back({StatKey(f), f.Heading(), &f});
+      if (f.key == "max_abs_e_z_m") {
+        list.push_back({"max_abs_e_xyz_mm", "peak position error (largest of x, y, z) [mm]"});
+      }
+    }
+    return list;
+  }();
   return q;
+}
+
+size_t SweepQuantityIndex(std::string_view key) {
+  const std::vector<SweepQuantity>& q = SweepQuantities();
+  for (size_t i = 0; i < q.size(); ++i)
+    if (q[i].key == key) return i;
+  throw std::invalid_argument("no sweep quantity " + std::string(key));
 }
 
 std::vector<SweepGroup> SummarizeSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
@@ -663,7 +663,7 @@ std::vector<SweepGroup> SummarizeSweep(const Sweep& sweep, const std::vector<Swe
         s.min = std::numeric_limits<double>::infinity();
         s.max = -std::numeric_limits<double>::infinity();
         for (size_t i : finished) {
-          const double x = q.value(result.runs[i].metrics);
+          const double x = q.Value(result.runs[i].metrics);
           sum += x;
           s.min = std::min(s.min, x);
           s.max = std::max(s.max, x);
@@ -672,7 +672,7 @@ std::vector<SweepGroup> SummarizeSweep(const Sweep& sweep, const std::vector<Swe
         if (s.count > 1) {
           double ss = 0.0;
           for (size_t i : finished) {
-            const double d = q.value(result.runs[i].metrics) - s.mean;
+            const double d = q.Value(result.runs[i].metrics) - s.mean;
             ss += d * d;
           }
           s.stddev = std::sqrt(ss / static_cast<double>(s.count - 1));
@@ -706,7 +706,8 @@ std::string RunsCsv(const Sweep& sweep, const std::vector<SweepRun>& runs,
   for (const SweepUniform& u : sweep.monte_carlo.uniform)
     for (const std::string& c : u.Columns()) header.push_back(c);
   header.insert(header.end(), {"status", "message", "steps"});
-  for (const MetricColumn& m : MetricColumns()) header.push_back(m.name);
+  for (const RunColumn& c : kRunColumns) header.push_back(c.name);
+  for (const MetricField& f : kMetricFields) header.emplace_back(f.key);
   header.push_back("overrides");
   std::string csv;
   for (size_t k = 0; k < header.size(); ++k) csv += (k ? "," : "") + CsvField(header[k]);
@@ -726,9 +727,10 @@ std::string RunsCsv(const Sweep& sweep, const std::vector<SweepRun>& runs,
                    CsvField(o.message));
     if (o.simulated) {
       fmt::format_to(out, ",{}", o.metrics.steps);
-      for (const MetricColumn& m : MetricColumns()) fmt::format_to(out, ",{}", m.value(o));
+      for (const RunColumn& c : kRunColumns) fmt::format_to(out, ",{}", c.value(o));
+      for (const MetricField& f : kMetricFields) fmt::format_to(out, ",{}", f.Value(o.metrics));
     } else {
-      csv += std::string(MetricColumns().size() + 1, ',');
+      csv += std::string(std::size(kRunColumns) + std::size(kMetricFields) + 1, ',');
     }
     fmt::format_to(std::back_inserter(csv), ",{}\n",
                    CsvField(Join(run.ReproducingOverrides(), ";")));
@@ -763,7 +765,8 @@ std::string SweepSummaryMarkdown(const Sweep& sweep, const std::vector<SweepRun>
       "eta_E), the position error being the largest of the x, y and z peaks; roll is the "
       "vehicle's attitude. Mean, standard deviation (sample, n - 1), min and max are taken "
       "over the finished runs of each group; `runs.csv` has every run.\n\n";
-  const size_t xyz = 3, thrust = 6;  // indices in SweepQuantities()
+  const size_t xyz = SweepQuantityIndex("max_abs_e_xyz_mm");
+  const size_t thrust = SweepQuantityIndex("max_thruster_force_N");
   md +=
       "| group | runs | finished | peak position error [mm] mean | std | max | peak thrust [N] "
       "mean | std | max | worst run |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";

@@ -177,43 +177,6 @@ std::string JoinKeys(const std::vector<std::string>& keys) {
 
 }  // namespace
 
-std::string NumberSpec::Describe() const {
-  std::string s;
-  switch (sign) {
-    case Sign::kAny:
-      s = allow_infinite ? "a number" : "a finite number";
-      break;
-    case Sign::kPositive:
-      s = "a number > 0";
-      break;
-    case Sign::kNonNegative:
-      s = "a number >= 0";
-      break;
-    case Sign::kNonPositive:
-      s = "a number <= 0";
-      break;
-  }
-  if (!unit.empty()) s += fmt::format(" [{}]", unit);
-  if (!or_word.empty()) s += fmt::format(" or {}", or_word);
-  return s;
-}
-
-bool NumberSpec::Accepts(double x) const {
-  if (std::isnan(x)) return false;
-  if (std::isinf(x) && !allow_infinite) return false;
-  switch (sign) {
-    case Sign::kAny:
-      return true;
-    case Sign::kPositive:
-      return x > 0.0;
-    case Sign::kNonNegative:
-      return x >= 0.0;
-    case Sign::kNonPositive:
-      return x <= 0.0;
-  }
-  return false;
-}
-
 Override ParseOverride(const std::string& text) {
   const size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0) {

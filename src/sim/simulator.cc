@@ -1,10 +1,13 @@
 #include "handy/sim/simulator.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 
 #include "handy/common/angles.h"
 #include "handy/common/error.h"
+#include "handy/common/field.h"
 #include "handy/guidance/kinematic_guidance.h"
 #include "handy/sim/plant_step.h"
 
@@ -17,51 +20,41 @@ constexpr const char* kStateNames[12] = {"x", "y", "z", "phi", "theta", "psi",
 Simulator::Simulator(const VehicleModel& model, Controller& controller,
                      const Trajectory& trajectory, const SimulationConfig& config)
     : model_(model), controller_(controller), trajectory_(trajectory), config_(config) {
-  if (!(config_.dt > 0.0) || !std::isfinite(config_.dt)) {
-    throw ConfigError("simulation.dt",
-                      "expected a time step > 0 [s], got " + std::to_string(config_.dt));
-  }
+  RequireNumber("dt", config_.dt, Positive("s"));
   if (std::isnan(config_.duration) || std::isinf(config_.duration)) {
-    throw ConfigError("simulation.duration", "expected a finite duration [s]");
+    throw ConfigError("duration", "expected a finite duration [s]");
   }
-  if (!config_.eta0.allFinite()) throw ConfigError("initial", "the initial pose is not finite");
-  if (std::abs(config_.eta0(4)) > config_.max_pitch) {  // J2 (eq. 2c) is singular at ±90 deg
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "the initial pitch (%.2f deg) is beyond the Euler-angle limit "
-                  "of ±%.1f deg (J2 of eq. 2c is singular at ±90 deg)",
-                  Deg(config_.eta0(4)), Deg(config_.max_pitch));
-    throw ConfigError("initial.attitude_deg", buf);
+  if (!config_.eta0.allFinite()) throw ConfigError("eta0", "the initial pose is not finite");
+  if (std::abs(config_.eta0(kPitch)) > config_.max_pitch) {  // J2 (eq. 2c) singular at ±90 deg
+    throw ConfigError("eta0", fmt::format("the initial pitch ({:.2f} deg) is beyond the "
+                                          "Euler-angle limit of ±{:.1f} deg (J2 of eq. 2c is "
+                                          "singular at ±90 deg)",
+                                          Deg(config_.eta0(kPitch)), Deg(config_.max_pitch)));
   }
-  if (!config_.nu0.allFinite())
-    throw ConfigError("initial.nu", "the initial velocity is not finite");
+  if (!config_.nu0.allFinite()) throw ConfigError("nu0", "the initial velocity is not finite");
   if (!config_.current_ned.allFinite())
-    throw ConfigError("environment.current", "the current is not finite");
+    throw ConfigError("current_ned", "the current is not finite");
   tracking_point_ = config_.tracking_point.value_or(controller_.tracking_point());
   if (!tracking_point_.allFinite())
     throw ConfigError("tracking_point", "expected finite coordinates [m]");
   duration_ = config_.duration > 0.0 ? config_.duration : trajectory_.duration();
   if (!(duration_ > 0.0) || !std::isfinite(duration_)) {
-    throw ConfigError("simulation.duration", "expected a finite duration > 0 [s]");
+    throw ConfigError("duration", "expected a finite duration > 0 [s]");
   }
   if (config_.dt > duration_) {  // one step of dt would run past the end
-    char buf[192];
-    std::snprintf(buf, sizeof buf, "expected a time step <= the duration (%g s), got %g s",
-                  duration_, config_.dt);
-    throw ConfigError("simulation.dt", buf);
+    throw ConfigError("dt", fmt::format("expected a time step <= the duration ({} s), got {} s",
+                                        duration_, config_.dt));
   }
   // The step count in double first: a tiny dt must not overflow the conversion to long.
   const double steps = std::ceil(duration_ / config_.dt - 1e-9);
   if (!(steps <= static_cast<double>(config_.max_steps))) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "the run would take %.3g steps (duration %g s / dt %g s), more than the limit "
-                  "of %ld steps; expected a larger time step or a shorter duration",
-                  steps, duration_, config_.dt, config_.max_steps);
-    throw ConfigError("simulation.dt", buf);
+    throw ConfigError("dt", fmt::format("the run would take {:.3g} steps (duration {} s / dt {} s), "
+                                        "more than the limit of {} steps; expected a larger time "
+                                        "step or a shorter duration",
+                                        steps, duration_, config_.dt, config_.max_steps));
   }
   num_steps_ = static_cast<long>(steps);
-  if (num_steps_ < 1) throw ConfigError("simulation.duration", "the run has no step");
+  if (num_steps_ < 1) throw ConfigError("duration", "the run has no step");
   Reset();
 }
 
@@ -129,7 +122,8 @@ SimulationStatus Simulator::Step(Sample* s) noexcept {
   s->ref = in.ref;
   const EulerTrig c(in.eta.tail<3>());  // shared by the controller, the logged error and RK4
   in.trig = &c;
-  s->error = TrackingError(in.ref, in.eta, c, tracking_point_);
+  s->eta_E = TrackingPointPose(in.eta, c, tracking_point_);
+  s->error = TrackingErrorOf(in.ref, s->eta_E);
   controller_.Step(in, config_.dt, &s->control);
   for (Eigen::Index i = 0; i < s->control.u.size(); ++i) {
     if (!std::isfinite(s->control.u(i))) {
@@ -175,7 +169,8 @@ SimulationStatus Simulator::Run(std::vector<Sample>* log, void (*progress)(doubl
     last.eta = x_.head<6>();
     last.nu = x_.tail<6>();
     last.ref = trajectory_.Evaluate(t_);
-    last.error = TrackingError(last.ref, last.eta, tracking_point_);
+    last.eta_E = TrackingPointPose(last.eta, EulerTrig(last.eta.tail<3>()), tracking_point_);
+    last.error = TrackingErrorOf(last.ref, last.eta_E);
     ControlInput in{t_, last.eta, last.nu, last.ref};
     controller_.Step(in, 0.0, &last.control);
     log->push_back(last);

@@ -85,17 +85,17 @@ double MaxEasementLength(double spacing) {
 EasedTurn SolveEasedTurn(double spacing, double easement_length) {
   const double W = spacing, Lt = easement_length;
   if (!(W > 0.0) || !std::isfinite(W)) {
-    throw ConfigError("trajectory.turn_radius", "expected a positive radius [m]");
+    throw ConfigError("turn_radius", "expected a positive radius [m]");
   }
   if (!(Lt > 0.0) || !std::isfinite(Lt)) {
-    throw ConfigError("trajectory.easement_length",
+    throw ConfigError("easement_length",
                       fmt::format("expected a finite length > 0 [m], got {}", Lt));
   }
   const double Lmax = MaxEasementLength(W);
   if (Lt > Lmax) {
     // Rounded down, so that the length printed fits.
     throw ConfigError(
-        "trajectory.easement_length",
+        "easement_length",
         fmt::format("expected a length of at most {:.4f} m for the rail spacing 2 turn_radius = "
                     "{} m (the easements cannot fit: with {} m the turn shifts the next rail by "
                     "at least {:.4f} m), got {} m",

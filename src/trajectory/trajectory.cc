@@ -16,7 +16,7 @@ void Prepare(PathSegment* s) {
   s->sin_heading = std::sin(s->heading);
   if (s->easement) {
     if (!(s->length > 0.0) || !std::isfinite(s->length)) {
-      throw ConfigError("trajectory", "an easement needs a finite length > 0 [m]");
+      throw ConfigError("", "an easement needs a finite length > 0 [m]");
     }
     s->knots = ComputeEasementKnots(s->Shape());
   }
@@ -222,24 +222,19 @@ PathProjection Path::Project(const Vector2& p, double station_hint) const noexce
 
 PathTrajectory::PathTrajectory(Path path, TimeLaw law, double depth)
     : path_(std::move(path)), law_(law), depth_(depth) {
-  if (!(law_.speed > 0.0) || !std::isfinite(law_.speed)) {
-    throw ConfigError("trajectory.speed", "expected a positive speed [m/s]");
-  }
-  if (!(law_.ramp_time >= 0.0) || !std::isfinite(law_.ramp_time)) {
-    throw ConfigError("trajectory.ramp_time", "expected a ramp time >= 0 [s]");
-  }
-  if (!std::isfinite(depth_)) throw ConfigError("trajectory.depth", "expected a finite depth [m]");
-  if (!(path_.length() > 0.0)) throw ConfigError("trajectory", "the path has zero length");
+  RequireNumber("speed", law_.speed, Positive("m/s"));
+  RequireNumber("ramp_time", law_.ramp_time, NonNegative("s"));
+  RequireNumber("depth", depth_, Finite("m"));
+  if (!(path_.length() > 0.0)) throw ConfigError("", "the path has zero length");
   if (!std::isfinite(path_.length())) {
-    throw ConfigError("trajectory",
-                      "the path length overflows (rails, lengths or radius too large)");
+    throw ConfigError("", "the path length overflows (rails, lengths or radius too large)");
   }
   if (!(law_.speed * law_.ramp_time <= path_.length())) {
-    throw ConfigError("trajectory.ramp_time", "the start and stop ramps are longer than the path");
+    throw ConfigError("ramp_time", "the start and stop ramps are longer than the path");
   }
   duration_ = path_.length() / law_.speed + law_.ramp_time;
   if (!std::isfinite(duration_)) {
-    throw ConfigError("trajectory.speed", "the duration of the path at this speed overflows");
+    throw ConfigError("speed", "the duration of the path at this speed overflows");
   }
 }
 
@@ -309,13 +304,7 @@ Reference PathTrajectory::Evaluate(double t) const noexcept {
 }
 
 std::unique_ptr<PathTrajectory> MakeSeabedScan(const SeabedScanParams& p) {
-  if (p.rails < 1) throw ConfigError("trajectory.rails", "expected at least 1 rail");
-  if (!(p.rail_length > 0.0) || !std::isfinite(p.rail_length))
-    throw ConfigError("trajectory.rail_length", "expected a positive length [m]");
-  if (!(p.turn_radius > 0.0) || !std::isfinite(p.turn_radius))
-    throw ConfigError("trajectory.turn_radius", "expected a positive radius [m]");
-  if (!p.start.allFinite()) throw ConfigError("trajectory.start", "expected finite coordinates");
-  if (!std::isfinite(p.heading)) throw ConfigError("trajectory.heading", "expected a finite angle");
+  ValidateFields(p);
   const bool eased = p.junctions == Junctions::kEased;
   EasedTurn turn;
   if (eased) turn = SolveEasedTurn(2.0 * p.turn_radius, p.easement_length);
@@ -343,8 +332,7 @@ std::unique_ptr<PathTrajectory> MakeSeabedScan(const SeabedScanParams& p) {
 }
 
 std::unique_ptr<PathTrajectory> MakeStraightLine(const StraightLineParams& p) {
-  if (!(p.length > 0.0) || !std::isfinite(p.length))
-    throw ConfigError("trajectory.length", "expected a positive length [m]");
+  ValidateFields(p);
   PathSegment seg;
   seg.start = p.start;
   seg.heading = p.heading;

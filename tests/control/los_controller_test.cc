@@ -99,7 +99,8 @@ TEST(LosController, BadVehicleOrParametersAreRejected) {
     LosController los(crippled, std::make_shared<const Path>(Scan().path()), LosParams{});
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "vehicle.thrusters");
+    EXPECT_EQ(e.key(), "thrusters");
+    EXPECT_EQ(e.subject(), ConfigSubject::kVehicle);
   }
   LosParams p;
   p.yaw_damping = -1.0;
@@ -107,7 +108,7 @@ TEST(LosController, BadVehicleOrParametersAreRejected) {
     MakeLos(p);
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "controller.yaw_damping");
+    EXPECT_EQ(e.key(), "yaw_damping");
   }
 }
 

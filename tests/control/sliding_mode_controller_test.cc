@@ -156,7 +156,7 @@ TEST(SmcParams, BadInputIsRejectedWithTheKey) {
     YawSurfaceByPolePlacement(0.625, 0.25, 0.2, 50.0);
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "controller.yaw_pole");
+    EXPECT_EQ(e.key(), "yaw_pole");
   }
   EXPECT_THROW(YawSurfaceByPolePlacement(1.0, 0.25, 0.2, -5.0), ConfigError);  // 1 + c_v x_E < 0
   SmcParams p;
@@ -165,7 +165,7 @@ TEST(SmcParams, BadInputIsRejectedWithTheKey) {
     SlidingModeController smc(RsmModel(), p);
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "controller.boundary_layer[2]");
+    EXPECT_EQ(e.key(), "boundary_layer.roll");
   }
   // Without T4 the vertical thrusters cannot make heave and roll independently.
   VehicleParams vp = testing::RsmParams();
@@ -175,7 +175,8 @@ TEST(SmcParams, BadInputIsRejectedWithTheKey) {
     SlidingModeController smc(crippled, SmcParams{});
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "vehicle.thrusters");
+    EXPECT_EQ(e.key(), "thrusters");
+    EXPECT_EQ(e.subject(), ConfigSubject::kVehicle);
   }
 }
 

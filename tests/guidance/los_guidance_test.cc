@@ -318,7 +318,7 @@ TEST(LosGuidanceParams, BadValuesNameTheKey) {
     LosGuidance g(path, kPaperE, p);
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "controller.lookahead");
+    EXPECT_EQ(e.key(), "lookahead");
   }
   p = LosGuidanceParams{};
   p.min_speed = 0.5;

@@ -9,6 +9,7 @@
 #include "handy/control/sliding_mode_controller.h"
 #include "handy/io/builder.h"
 #include "handy/io/input_error.h"
+#include "handy/io/resolved_scenario.h"
 #include "handy/io/run.h"
 #include "handy/io/scenario.h"
 #include "testing/cli.h"
@@ -49,10 +50,10 @@ TEST(BaselinesConfig, LosDefaultsAndEveryKey) {
   TempDir dir;
   const Scenario d = Load(dir, "  kind: los\n");
   const LosParams def;
-  EXPECT_EQ(d.controller.kind, "los");
-  EXPECT_EQ(d.controller.los.guidance.lookahead, def.guidance.lookahead);
-  EXPECT_EQ(d.controller.los.yaw_bandwidth, def.yaw_bandwidth);
-  EXPECT_EQ(d.controller.los.guidance.integral, LosIntegral::kNone);
+  EXPECT_EQ(ControllerKind(d.controller), "los");
+  EXPECT_EQ(std::get<LosParams>(d.controller).guidance.lookahead, def.guidance.lookahead);
+  EXPECT_EQ(std::get<LosParams>(d.controller).yaw_bandwidth, def.yaw_bandwidth);
+  EXPECT_EQ(std::get<LosParams>(d.controller).guidance.integral, LosIntegral::kNone);
 
   const Scenario s = Load(dir,
                           "  kind: los\n"
@@ -66,7 +67,7 @@ TEST(BaselinesConfig, LosDefaultsAndEveryKey) {
                           "  heave_bandwidth: 0.9\n  heave_integral: 0.08\n"
                           "  roll_bandwidth: 1.4\n  roll_damping: 0.8\n"
                           "  yaw_bandwidth: 1.8\n  yaw_damping: 0.9\n");
-  const LosParams& p = s.controller.los;
+  const LosParams& p = std::get<LosParams>(s.controller);
   EXPECT_EQ(p.guidance.lookahead, 0.4);
   EXPECT_EQ(p.guidance.vertical_lookahead, 0.6);
   EXPECT_EQ(p.guidance.speed_gain, 0.05);
@@ -91,9 +92,9 @@ TEST(BaselinesConfig, LosDefaultsAndEveryKey) {
   // The resolved scenario reads back to the same parameters.
   const std::string resolved = WriteFile(dir / "resolved.yaml", ResolvedScenarioYaml(s));
   const Scenario again = LoadScenario(resolved);
-  EXPECT_EQ(again.controller.los.guidance.lookahead, 0.4);
-  EXPECT_EQ(again.controller.los.guidance.integral, LosIntegral::kAdaptive);
-  EXPECT_EQ(again.controller.los.yaw_damping, 0.9);
+  EXPECT_EQ(std::get<LosParams>(again.controller).guidance.lookahead, 0.4);
+  EXPECT_EQ(std::get<LosParams>(again.controller).guidance.integral, LosIntegral::kAdaptive);
+  EXPECT_EQ(std::get<LosParams>(again.controller).yaw_damping, 0.9);
 }
 
 TEST(BaselinesConfig, SmcDefaultsAndEveryKey) {
@@ -105,7 +106,7 @@ TEST(BaselinesConfig, SmcDefaultsAndEveryKey) {
                           "  lateral_saturation: 0.4\n  min_lateral_speed: 0.05\n"
                           "  reaching_gain: {surge: 0.05, heave: 0.06, roll: 0.2, yaw: 0.3}\n"
                           "  boundary_layer: {surge: 0.03, heave: 0.04, roll: 0.1, yaw: 0.12}\n");
-  const SmcParams& p = s.controller.smc;
+  const SmcParams& p = std::get<SmcParams>(s.controller);
   EXPECT_EQ(p.surge_lambda, 0.6);
   EXPECT_EQ(p.heave_lambda, 0.7);
   EXPECT_EQ(p.roll_lambda, 1.1);
@@ -117,12 +118,12 @@ TEST(BaselinesConfig, SmcDefaultsAndEveryKey) {
   EXPECT_EQ(p.reaching_gain, Eigen::Vector4d(0.05, 0.06, 0.2, 0.3));
   EXPECT_EQ(p.boundary_layer, Eigen::Vector4d(0.03, 0.04, 0.1, 0.12));
   const Scenario again = LoadScenario(WriteFile(dir / "r.yaml", ResolvedScenarioYaml(s)));
-  EXPECT_EQ(again.controller.smc.reaching_gain, p.reaching_gain);
-  EXPECT_EQ(again.controller.smc.yaw_cv, 3.0);
+  EXPECT_EQ(std::get<SmcParams>(again.controller).reaching_gain, p.reaching_gain);
+  EXPECT_EQ(std::get<SmcParams>(again.controller).yaw_cv, 3.0);
 
   const Scenario d = Load(dir, "  kind: smc\n  yaw_cv: auto\n");
-  EXPECT_EQ(d.controller.smc.yaw_cv, 0.0);  // auto: omega/U
-  EXPECT_EQ(d.controller.smc.reaching_gain, SmcParams{}.reaching_gain);
+  EXPECT_EQ(std::get<SmcParams>(d.controller).yaw_cv, 0.0);  // auto: omega/U
+  EXPECT_EQ(std::get<SmcParams>(d.controller).reaching_gain, SmcParams{}.reaching_gain);
 }
 
 TEST(BaselinesConfig, BadValuesNameTheKey) {

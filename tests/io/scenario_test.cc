@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "handy/io/builder.h"
+#include "handy/io/resolved_scenario.h"
 #include "handy/io/run.h"
 #include "handy/io/scenario.h"
 #include "testing/cli.h"
@@ -29,14 +30,16 @@ std::string ErrorOf(const std::string& file, const std::vector<std::string>& ove
 TEST(Scenario, PaperHpHasThePaperTask) {
   const Scenario s = LoadScenario(kDir + "paper-hp.yaml");
   EXPECT_EQ(s.name, "paper-hp");
-  EXPECT_EQ(s.controller.kind, "handy");
-  EXPECT_EQ(s.controller.handy_solution, "roll");
-  EXPECT_EQ(s.controller.handy.freed_rotations, (DofMask() << 0, 0, 0, 1, 0, 0).finished());
-  EXPECT_EQ(s.controller.handy.task, (DofMask() << 1, 1, 1, 0, 0, 1).finished());
-  EXPECT_EQ(s.controller.handy.tracking_point, Vector3(0.2, 0, 0.2));
-  EXPECT_EQ(s.controller.handy.K, Vector6::Constant(8.0));
-  EXPECT_EQ(s.controller.handy.Ki, Vector6::Constant(2.0));
-  EXPECT_EQ(s.trajectory.kind, "seabed_scan");
+  EXPECT_EQ(ControllerKind(s.controller), "handy");
+  const HandyConfig& h = std::get<HandyConfig>(s.controller);
+  EXPECT_EQ(ControllerSolutionName(s.controller), "roll");
+  EXPECT_FALSE(h.solution.automatic);
+  EXPECT_EQ(h.solution.freed, (DofMask() << 0, 0, 0, 1, 0, 0).finished());
+  EXPECT_EQ(h.params.task, (DofMask() << 1, 1, 1, 0, 0, 1).finished());
+  EXPECT_EQ(h.params.tracking_point, Vector3(0.2, 0, 0.2));
+  EXPECT_EQ(h.params.K, Vector6::Constant(8.0));
+  EXPECT_EQ(h.params.Ki, Vector6::Constant(2.0));
+  EXPECT_TRUE(std::holds_alternative<SeabedScanParams>(s.trajectory));
   EXPECT_EQ(s.vehicle.file, std::string(HANDY_SOURCE_DIR) + "/vehicles/rsm.yaml");
   EXPECT_FALSE(s.initial.nu.has_value());
   EXPECT_FALSE(s.simulation.duration.has_value());
@@ -55,11 +58,12 @@ TEST(Scenario, OverridesChangeValuesAndFillAbsentKeys) {
                                   {"trajectory.speed=0.3", "controller.tracking_point=[0.2,0,0.1]",
                                    "simulation.duration=30", "environment.current.speed=0.1",
                                    "controller.exact_H=true", "initial.attitude_deg=[0,0,10]"});
-  EXPECT_EQ(s.trajectory.speed, 0.3);
-  EXPECT_EQ(s.controller.handy.tracking_point, Vector3(0.2, 0, 0.1));
+  EXPECT_EQ(std::get<StraightLineParams>(s.trajectory).speed, 0.3);
+  const HandyConfig& h = std::get<HandyConfig>(s.controller);
+  EXPECT_EQ(h.params.tracking_point, Vector3(0.2, 0, 0.1));
   EXPECT_EQ(*s.simulation.duration, 30.0);
-  EXPECT_EQ(s.environment.current_speed, 0.1);  // environment: is absent from the file
-  EXPECT_TRUE(s.controller.handy.exact_H);      // exact_H: is absent from the file
+  EXPECT_EQ(s.environment.current.speed, 0.1);  // environment: is absent from the file
+  EXPECT_TRUE(h.params.exact_H);                // exact_H: is absent from the file
   const BuiltScenario b = BuildScenario(s);
   EXPECT_EQ(b.sim.nu0(0), 0.3);
   EXPECT_EQ(b.sim.current_ned, Vector3(0.1, 0, 0));

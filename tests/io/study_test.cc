@@ -68,11 +68,11 @@ TEST(StudyFile, RunsAndOverridesInOrder) {
   // The overrides reach the scenario, the command line's last.
   const std::vector<Scenario> sc = ValidateStudy(s);
   EXPECT_EQ(sc[0].name, "short-A");
-  EXPECT_EQ(sc[0].controller.handy_solution, "yaw");
-  EXPECT_DOUBLE_EQ(sc[0].trajectory.speed, 0.2);
+  EXPECT_EQ(ControllerSolutionName(sc[0].controller), "yaw");
+  EXPECT_DOUBLE_EQ(std::get<SeabedScanParams>(sc[0].trajectory).speed, 0.2);
   EXPECT_DOUBLE_EQ(sc[0].simulation.dt, 0.02);
   EXPECT_DOUBLE_EQ(*sc[1].simulation.duration, 3.0);
-  EXPECT_EQ(sc[1].trajectory.kind, "straight_line");
+  EXPECT_TRUE(std::holds_alternative<StraightLineParams>(sc[1].trajectory));
 }
 
 TEST(StudyFile, AMapOverrideReplacesTheWholeSection) {
@@ -81,9 +81,10 @@ TEST(StudyFile, AMapOverrideReplacesTheWholeSection) {
       WriteFile(dir.path() / "s.yaml",
                 ShortStudy("  - {label: A, set: {controller: {kind: handy, solution: none}}}\n"));
   const std::vector<Scenario> sc = ValidateStudy(LoadStudy(file));
-  EXPECT_EQ(sc[0].controller.handy_solution, "none");
+  EXPECT_EQ(ControllerSolutionName(sc[0].controller), "none");
   // The base's tracking point is gone with its section: the default applies.
-  EXPECT_EQ(sc[0].controller.handy.tracking_point, HandyControllerParams().tracking_point);
+  EXPECT_EQ(std::get<HandyConfig>(sc[0].controller).params.tracking_point,
+            HandyControllerParams().tracking_point);
 }
 
 struct BadStudy {

@@ -149,8 +149,8 @@ TEST(SweepFile, GridIsTheCartesianProductWithTheLastKeyFastest) {
   // The overrides reach the scenario, the command line's last.
   const Scenario s = LoadScenario(sweep.base, runs[3].overrides);
   EXPECT_EQ(s.name, "short-3");
-  EXPECT_DOUBLE_EQ(s.trajectory.speed, 0.25);
-  EXPECT_EQ(s.controller.handy_solution, "yaw");
+  EXPECT_DOUBLE_EQ(std::get<SeabedScanParams>(s.trajectory).speed, 0.25);
+  EXPECT_EQ(ControllerSolutionName(s.controller), "yaw");
   EXPECT_DOUBLE_EQ(s.simulation.dt, 0.02);
   EXPECT_NO_THROW(ValidateSweep(sweep, runs));
 }
@@ -238,7 +238,7 @@ TEST(SweepDraws, SameSeedSameDrawsOtherSeedOtherDraws) {
     // The override texts read back to the same doubles.
     const Scenario s = LoadScenario(kBase, a[i].overrides);
     for (int k = 0; k < 3; ++k) EXPECT_EQ(s.initial.E_offset(k), a[i].draws[k]) << i;
-    EXPECT_EQ(s.environment.current_speed, a[i].draws[3]) << i;
+    EXPECT_EQ(s.environment.current.speed, a[i].draws[3]) << i;
   }
   EXPECT_EQ(differing, 200u * 4u);  // every non-degenerate draw differs with the other seed
   // Draws spread over their bounds (not all on one side).
@@ -640,6 +640,7 @@ TEST(RunSweep, SummaryStatisticsAreThoseOfRunsCsv) {
        }},
       {"max_abs_e_psi_deg", [&](size_t i) { return t.Num(i, "max_abs_e_psi_deg"); }},
       {"max_abs_phi_deg", [&](size_t i) { return t.Num(i, "max_abs_phi_deg"); }},
+      {"max_abs_theta_deg", [&](size_t i) { return t.Num(i, "max_abs_theta_deg"); }},
       {"max_thruster_force_N", [&](size_t i) { return t.Num(i, "max_thruster_force_N"); }},
   };
   for (size_t g = 0; g < 2; ++g) {

@@ -162,7 +162,7 @@ TEST(NumericalTrouble, InitialPitchBeyondTheLimitIsAConfigError) {
       Simulator sim(*model, controller, *scan, sc);
       ADD_FAILURE() << "initial pitch " << deg << " deg accepted";
     } catch (const ConfigError& e) {
-      EXPECT_EQ(e.key(), "initial.attitude_deg");
+      EXPECT_EQ(e.key(), "eta0");  // the scenario's initial.attitude_deg (builder)
       EXPECT_NE(std::string(e.what()).find("initial pitch"), std::string::npos) << e.what();
     }
   }
@@ -194,8 +194,9 @@ TEST(NumericalTrouble, BadTimeStepIsAConfigError) {
       Simulator sim(*model, controller, *scan, sc);
       ADD_FAILURE() << "dt = " << dt << " accepted";
     } catch (const ConfigError& e) {
-      EXPECT_EQ(e.key(), "simulation.dt");
-      EXPECT_NE(std::string(e.what()).find("simulation.dt"), std::string::npos) << e.what();
+      EXPECT_EQ(e.key(), "dt");  // SimulationConfig's own name; the builder says simulation.dt
+      EXPECT_EQ(std::string(e.what()).rfind("dt: expected a number > 0 [s], got ", 0), 0u)
+          << e.what();
     }
   }
   // Non-finite initial state: refused too, naming the key.
@@ -205,7 +206,7 @@ TEST(NumericalTrouble, BadTimeStepIsAConfigError) {
     Simulator sim(*model, controller, *scan, sc);
     ADD_FAILURE() << "NaN initial velocity accepted";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "initial.nu");
+    EXPECT_EQ(e.key(), "nu0");
   }
 }
 

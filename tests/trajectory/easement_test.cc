@@ -105,7 +105,7 @@ TEST(Easement, EasementThatCannotFitIsRefused) {
     SolveEasedTurn(3.0, 4.0);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "trajectory.easement_length");
+    EXPECT_EQ(e.key(), "easement_length");
     EXPECT_NE(e.message().find("the easements cannot fit"), std::string::npos) << e.what();
     EXPECT_NE(e.message().find("at most 3.8595 m for the rail spacing 2 turn_radius = 3 m"),
               std::string::npos)
@@ -119,7 +119,7 @@ TEST(Easement, EasementThatCannotFitIsRefused) {
       SolveEasedTurn(3.0, bad);
       FAIL() << bad;
     } catch (const ConfigError& e) {
-      EXPECT_EQ(e.key(), "trajectory.easement_length");
+      EXPECT_EQ(e.key(), "easement_length");
     }
   }
   SeabedScanParams p = EasedScan(4.0);

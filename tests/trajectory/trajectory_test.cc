@@ -168,7 +168,7 @@ TEST(Trajectory, BadParametersAreRejected) {
     MakeStraightLine(p);
     ADD_FAILURE() << "zero speed accepted";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "trajectory.speed");
+    EXPECT_EQ(e.key(), "speed");
   }
   SeabedScanParams s;
   s.turn_radius = -1.0;

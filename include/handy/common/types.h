@@ -30,6 +30,9 @@ using AllocationMatrix = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxThruste
 /// (h_OB and h_E of paper eq. 23). Stored as doubles so that diag(h) is a cheap product.
 using DofMask = Vector6;
 
+/// Indices of the DOFs in nu = [u, v, w, p, q, r], eta, tau and the DOF masks.
+enum DofIndex : int { kSurge = 0, kSway = 1, kHeave = 2, kRoll = 3, kPitch = 4, kYaw = 5 };
+
 /// DOF names in the order of nu = [u, v, w, p, q, r].
 inline constexpr std::array<std::string_view, 6> kDofNames = {"surge", "sway",  "heave",
                                                               "roll",  "pitch", "yaw"};

@@ -12,15 +12,13 @@
 #include <string>
 
 #include "handy/actuation/allocator.h"
+#include "handy/common/field.h"
 #include "handy/control/controller.h"
 #include "handy/control/inner_loop.h"
 #include "handy/guidance/kinematic_guidance.h"
 #include "handy/model/vehicle_model.h"
 
 namespace handy {
-
-/// Which actuated rotation compensates the missing translation.
-enum class Compensation { kNone, kRoll, kYaw, kPitch };
 
 struct HandyControllerParams {
   Vector3 tracking_point = Vector3(0.2, 0.0, 0.2);  ///< [m] E in the body frame (Table 1)
@@ -40,6 +38,18 @@ struct HandyControllerParams {
   SuperTwistingParams super_twisting;  ///< used when inner_loop is kSuperTwisting
   /// Bounded compensation (kinematic_guidance.h); inactive by default.
   CompensationBound bounded;
+
+  /// The fields (common/field.h) of the scenario's `controller:` map for kind handy; the
+  /// freed rotations are its `solution` key, which the io layer reads (it may be `auto`).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("task", &task, kDofList);
+    a->Visit("tracking_point", &tracking_point, Finite("m"));
+    a->Visit("K", &K, Positive("1/s").OneForAll());
+    a->Visit("Kp", &Kp, Positive("1/s").OneForAll());
+    a->Visit("Ki", &Ki, NonNegative("1/s^2").OneForAll());
+    a->Visit("exact_H", &exact_H);
+  }
 };
 
 /// h_OB, h_E and H for the parameters (checks the design rules; throws ConfigError).

@@ -39,9 +39,25 @@ struct LosParams {
   double roll_damping = 1.0;     ///< [-] zeta_phi
   double yaw_bandwidth = 2.0;    ///< [rad/s] omega_psi (>= 2 U/Delta; 3 exceeds H_r's thrust)
   double yaw_damping = 1.0;      ///< [-] zeta_psi
+
+  /// The fields (common/field.h): the scenario's `controller:` map for kind los, the
+  /// guidance's keys at the same level.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("tracking_point", &tracking_point, Finite("m"));
+    guidance.Serialize(a);
+    a->Visit("surge_bandwidth", &surge_bandwidth, Positive("rad/s"));
+    a->Visit("surge_integral", &surge_integral, NonNegative("1/s^2"));
+    a->Visit("heave_bandwidth", &heave_bandwidth, Positive("rad/s"));
+    a->Visit("heave_integral", &heave_integral, NonNegative("1/s^2"));
+    a->Visit("roll_bandwidth", &roll_bandwidth, Positive("rad/s"));
+    a->Visit("roll_damping", &roll_damping, Positive("-"));
+    a->Visit("yaw_bandwidth", &yaw_bandwidth, Positive("rad/s"));
+    a->Visit("yaw_damping", &yaw_damping, Positive("-"));
+  }
 };
 
-/// Throws ConfigError ("controller.<field>") on out-of-range parameters.
+/// Throws ConfigError keyed by the field ("yaw_damping") on out-of-range parameters.
 void ValidateLosParams(const LosParams& p);
 
 class LosController final : public Controller {

@@ -23,6 +23,7 @@
 #include <memory>
 
 #include "handy/actuation/allocator.h"
+#include "handy/common/field.h"
 #include "handy/control/controller.h"
 #include "handy/model/vehicle_model.h"
 
@@ -36,7 +37,8 @@ struct SmcParams {
   double roll_lambda = 1.0;    ///< [1/s] lambda_phi
   double yaw_pole = 1.0;       ///< [rad/s] omega = U/Delta, triple pole of the yaw/lateral surface
   double design_speed = 0.25;  ///< [m/s] U used in the yaw-surface pole placement
-  /// [rad/m] c_v, the weight of the lateral velocity of E in the yaw surface; <= 0: omega/U.
+  /// [rad/m] c_v, the weight of the lateral velocity of E in the yaw surface; 0 (`auto` in
+  /// the files): omega/U.
   double yaw_cv = 0.0;
   double lateral_saturation = 0.5;  ///< [m] e_max of f(e_y) = e_max tanh(e_y/e_max)
   /// [m/s] the lateral terms act only while the surge of E exceeds this (start ramps).
@@ -45,6 +47,25 @@ struct SmcParams {
   Eigen::Vector4d reaching_gain = Eigen::Vector4d(0.04, 0.04, 0.15, 0.25);
   /// Boundary layers phi_i [m/s, m/s, rad/s, rad/s] (surge, heave, roll, yaw).
   Eigen::Vector4d boundary_layer = Eigen::Vector4d(0.02, 0.02, 0.075, 0.1);
+
+  /// The fields (common/field.h): the scenario's `controller:` map for kind smc.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    static constexpr std::array<std::string_view, 4> kChannels = {"surge", "heave", "roll", "yaw"};
+    a->Visit("tracking_point", &tracking_point, Finite("m"));
+    a->Visit("surge_lambda", &surge_lambda, Positive("1/s"));
+    a->Visit("heave_lambda", &heave_lambda, Positive("1/s"));
+    a->Visit("roll_lambda", &roll_lambda, Positive("1/s"));
+    a->Visit("yaw_pole", &yaw_pole, Positive("rad/s"));
+    a->Visit("design_speed", &design_speed, Positive("m/s"));
+    a->Visit("yaw_cv", &yaw_cv, NonNegative("rad/m").OrWord("auto"));
+    a->Visit("lateral_saturation", &lateral_saturation, Positive("m"));
+    a->Visit("min_lateral_speed", &min_lateral_speed, NonNegative("m/s"));
+    a->Visit("reaching_gain", &reaching_gain,
+             Components<4>{kChannels, {"m/s^2", "m/s^2", "rad/s^2", "rad/s^2"}, Sign::kPositive});
+    a->Visit("boundary_layer", &boundary_layer,
+             Components<4>{kChannels, {"m/s", "m/s", "rad/s", "rad/s"}, Sign::kPositive});
+  }
 };
 
 /// The yaw surface's coefficients (baselines.md section 2.3, pole placement with the lever arm).
@@ -61,7 +82,7 @@ struct SmcYawSurface {
 /// c_y x_E. Throws ConfigError when c_psi would not be positive or a <= 0.
 SmcYawSurface YawSurfaceByPolePlacement(double omega, double U, double x_E, double c_v);
 
-/// Throws ConfigError ("controller.<field>") on out-of-range parameters.
+/// Throws ConfigError keyed by the field ("boundary_layer.roll") on out-of-range parameters.
 void ValidateSmcParams(const SmcParams& p);
 
 /// The four surfaces and their time derivative's parts at one instant (for tests).

@@ -5,12 +5,45 @@
 // yaw: h_OB marks the DOFs actuated at the body origin, h_E the DOFs controlled at E.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "handy/common/error.h"
 #include "handy/common/types.h"
 
 namespace handy {
+
+/// The design rules of section 4.3, and the count condition of a solution.
+enum class DesignRule {
+  kRule1,  ///< E differs from O_B, and a compensating rotation has a lever arm to E
+  kRule2,  ///< only translations are compensated, only by actuated rotations
+  kRule3,  ///< not by the rotation about the same axis
+  kOneRotationPerTranslation,  ///< one freed actuated rotation per missing translation
+};
+
+/// A compensation that breaks a design rule; rule() says which (nobody parses the message).
+/// The key is "tracking_point" (rule 1 about E at O_B or a singular T), "h_E" or
+/// "freed_rotations".
+class DesignRuleError : public ConfigError {
+ public:
+  DesignRuleError(DesignRule rule, std::string key, const std::string& message)
+      : ConfigError(std::move(key), message), rule_(rule) {}
+  DesignRule rule() const noexcept { return rule_; }
+
+ private:
+  DesignRule rule_;
+};
+
+/// Why `rotation` (3..5) cannot produce `translation` (0..2) at E: rule 3 (the same axis) or
+/// rule 1 in its lever-arm form (the lever e_k along the third axis is zero). The one place
+/// these two rules are coded; CheckDesignRules and EnumerateSolutions both ask it.
+struct CompensationObstacle {
+  DesignRule rule;
+  std::string message;  ///< "rule 3 (section 4.3): roll cannot compensate surge, ..."
+};
+std::optional<CompensationObstacle> FindCompensationObstacle(int rotation, int translation,
+                                                             const Vector3& E);
 
 /// Algorithm 1 exactly as printed, 0-based: H = diag(h_OB); Sigma = skew(eps) with
 /// eps_k = 1/e_k for e_k != 0, else 0 (the matrix eq. 24 shows, docs/conventions.md section 1);
@@ -19,7 +52,7 @@ namespace handy {
 Matrix6 HandyMatrixAlgorithm1(const DofMask& h_OB, const DofMask& h_E, const Vector3& E) noexcept;
 
 /// Checks the design rules of section 4.3 for a compensation (h_OB, h_E, E); throws
-/// ConfigError whose message names the rule broken:
+/// DesignRuleError (its rule() and its message name the rule broken):
 ///  - rule 1: E differs from O_B, and (full form, docs/conventions.md section 2) a rotation about
 ///    axis a produces translation j at E only through the lever arm e_k along the third axis k,
 ///    so e_k != 0 is required;
@@ -48,5 +81,12 @@ DofMask ControlledAtE(const DofMask& task, const DofMask& h_OB, const DofMask& f
 DofMask ParseDofList(const std::string& list, const std::string& key);
 /// "surge, sway, heave, yaw" for a mask.
 std::string DofListString(const DofMask& mask);
+
+/// The name of a solution, from the rotations it frees: "none", "roll", "yaw", "pitch", or a
+/// '+'-joined set listed from yaw to roll ("yaw+pitch"). The one place names are made.
+std::string SolutionName(const DofMask& freed_rotations);
+/// The freed rotations a solution name stands for: "none", or rotations joined with '+' (or
+/// ',') in any order. Throws ConfigError(key, ...) for an unknown DOF or a translation.
+DofMask ParseSolutionName(const std::string& name, const std::string& key);
 
 }  // namespace handy

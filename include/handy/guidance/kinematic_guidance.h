@@ -90,6 +90,8 @@ class KinematicGuidance {
   DofMask freed_ = DofMask::Zero();
 };
 
+/// eta_d - eta_E with the angles wrapped (ssa), from the pose of E (TrackingPointPose).
+Vector6 TrackingErrorOf(const Reference& ref, const Vector6& eta_E) noexcept;
 /// Error of the tracking point against the reference, e = eta_d - eta_E, angles wrapped with
 /// ssa, not masked (what the logs and metrics report).
 Vector6 TrackingError(const Reference& ref, const Vector6& eta, const Vector3& E) noexcept;

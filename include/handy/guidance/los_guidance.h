@@ -20,6 +20,7 @@
 
 #include <memory>
 
+#include "handy/common/field.h"
 #include "handy/common/types.h"
 #include "handy/trajectory/trajectory.h"
 
@@ -31,6 +32,12 @@ enum class LosIntegral {
   kIntegral,  ///< ILOS (Børhaug et al. 2008; MSS ILOSpsi.m)
   kAdaptive,  ///< ALOS (Fossen 2023; MSS ALOSpsi.m)
 };
+/// The names of LosIntegral in the files (`controller.integral`).
+inline constexpr std::array<Choice<LosIntegral>, 3> kLosIntegralNames = {{
+    {LosIntegral::kNone, "none"},
+    {LosIntegral::kIntegral, "ilos"},
+    {LosIntegral::kAdaptive, "alos"},
+}};
 
 /// Defaults: the project's task (U = 0.25 m/s, R_turn = 1.5 m), derived in docs/baselines.md.
 struct LosGuidanceParams {
@@ -51,9 +58,27 @@ struct LosGuidanceParams {
   double vertical_integral_gain = 0.0625;
   double min_speed = 0.1;  ///< [m/s] lower bound on U_d (0.4 U)
   double max_speed = 0.4;  ///< [m/s] upper bound on U_d (1.6 U)
+
+  /// The fields (common/field.h), keys of the scenario's `controller:` map for kind los.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("lookahead", &lookahead, Positive("m"));
+    a->Visit("vertical_lookahead", &vertical_lookahead, Positive("m"));
+    a->Visit("speed_gain", &speed_gain, NonNegative("m/s"));
+    a->Visit("speed_lookahead", &speed_lookahead, Positive("m"));
+    a->Visit("measured_crab", &measured_crab);
+    a->Visit("integral", &integral, kLosIntegralNames);
+    a->Visit("ilos_gain", &ilos_gain, NonNegative("m/s"));
+    a->Visit("alos_gain", &alos_gain, NonNegative("rad/(m s)"));
+    a->Visit("alos_bound", &alos_bound, Positive("rad"));
+    a->Visit("vertical_integral_gain", &vertical_integral_gain, NonNegative("m/s"));
+    a->Visit("min_speed", &min_speed, NonNegative("m/s"));
+    a->Visit("max_speed", &max_speed, Positive("m/s"));
+  }
 };
 
-/// Throws ConfigError (key "controller.<field>") when a parameter is out of range.
+/// Checks the fields (ValidateFields) and min_speed <= max_speed, alos_bound < pi/2; throws
+/// ConfigError keyed by the field ("lookahead").
 void ValidateLosGuidanceParams(const LosGuidanceParams& p);
 
 /// The integral/adaptive states of the LOS guidance.

@@ -1,96 +1,86 @@
-// The scenario's `controller:` section: one config struct with room for every controller
-// kind, parsed, written back and built through a table of kinds (src/io/controller_config.cc).
+// The scenario's `controller:` section: a std::variant of the kinds' configs, each a struct
+// that lists its fields once (its Serialize, include/handy/common/field.h); `kind` picks the
+// alternative, and the reader's Done() then names exactly that kind's keys as the valid ones.
 //
-// Adding a kind: add its members to ControllerConfig, write its five functions (parse, to
-// YAML, build, tracking point, solution name) in controller_config.cc and add one row to the
-// table there. ParseControllerConfig dispatches on `controller.kind`; the reader's Done() then
-// lists exactly that kind's keys as the valid ones.
+// Adding a key to a kind: one line in the Serialize of its struct (LosParams,
+// LosGuidanceParams, SmcParams, HandyControllerParams, OpenLoopConfig) and its row in
+// docs/configuration.md. Adding a kind: its config struct with a Serialize, one alternative
+// of ControllerConfig with its name in kControllerKinds (same position), and its
+// BuildController case in src/io/builder.cc.
 #pragma once
 
-#include <memory>
+#include <array>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
-#include "handy/control/blend_controller.h"
-#include "handy/control/controller.h"
+#include "handy/common/field.h"
 #include "handy/control/handy_controller.h"
 #include "handy/control/los_controller.h"
 #include "handy/control/open_loop_controller.h"
 #include "handy/control/sliding_mode_controller.h"
 #include "handy/io/yaml_reader.h"
-#include "handy/model/vehicle_model.h"
-#include "handy/trajectory/trajectory.h"
 
 namespace handy::io {
 
-struct ControllerConfig {
-  /// Which controller: "handy" (the paper's), others added by their kinds.
-  std::string kind = "handy";
-
-  // kind: handy
-  HandyControllerParams handy;
-  /// `solution` as written back: "none", "roll", "yaw", "pitch", a '+'-joined set, or "auto"
-  /// (resolved when the controller is built, from the vehicle: docs/vehicles.md).
-  std::string handy_solution = "none";
-  /// controller.bounded.angle_deg [deg] as written (HandyControllerParams::bounded.angle is in
-  /// rad and set from it when the controller is built).
-  double handy_bounded_angle_deg = 0.0;
-  /// controller.blend (docs/blending.md): off unless `blend.policy` is constant or balance.
-  /// The first solution (a = 1) is `solution`, the second (a = 0) `blend.second`.
-  bool blend = false;
-  BlendParams blend_params;             ///< bound_first/second set from the _deg values
-  std::string blend_second = "yaw";     ///< as written
-  double blend_bound_first_deg = 10.0;  ///< [deg] b_1 of the balance policy
-  double blend_bound_second_deg = 5.0;  ///< [deg] b_2
-
-  // kind: los (docs/baselines.md section 1)
-  LosParams los;
-  // kind: smc (docs/baselines.md section 2)
-  SmcParams smc;
-
-  // kind: open_loop (docs/vehicles.md): `forces` (constant) or `steps` (held from each t)
-  std::vector<ThrustStep> open_loop_steps;
-  bool open_loop_constant = true;                      ///< written back as `forces` (else `steps`)
-  Vector3 open_loop_tracking_point = Vector3::Zero();  ///< [m] only for the logged errors
+/// `solution` of kind handy: the rotations freed to compensate (a named solution, "none"), or
+/// `auto`, which the builder settles for the vehicle (BuiltScenario::solution).
+struct SolutionChoice {
+  bool automatic = false;
+  DofMask freed = DofMask::Zero();  ///< the named solution (zero: none); unused when automatic
 };
 
-/// What building a controller may use.
-struct ControllerBuildContext {
-  std::shared_ptr<const VehicleModel> model;
-  const Trajectory* trajectory = nullptr;
-  double dt = 0.01;  ///< [s] simulation step
+/// kind: handy, the paper's controller (eqs. 12, 14-15, 21).
+struct HandyConfig {
+  SolutionChoice solution;
+  /// Its freed_rotations are set by the builder from `solution`.
+  HandyControllerParams params;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("solution", &solution, kRequired);
+    params.Serialize(a);
+  }
 };
 
-/// Parses the controller map (its `kind` first, default "handy"), then calls Done() on it.
-/// Throws InputError.
-ControllerConfig ParseControllerConfig(YamlReader& reader);
+/// kind: open_loop (docs/vehicles.md): thruster forces without feedback, `forces` (constant
+/// from t = 0) or `steps` (each held from its t), exactly one of the two.
+struct ThrustSchedule {
+  std::vector<ThrustStep> steps;
+  bool constant = true;  ///< given (and written back) as `forces`
+};
+struct OpenLoopConfig {
+  ThrustSchedule schedule;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("forces", &schedule, kRequired);  // `forces` or `steps` (ReadField below)
+    a->Visit("tracking_point",
+             MovedKey{"simulation.tracking_point", "the point whose errors the run logs"});
+  }
+};
 
-/// The config as a map with every key explicit (reads back to the same config).
-YAML::Node ControllerConfigToYaml(const ControllerConfig& config);
+/// The controller section: one alternative per kind, named by kControllerKinds.
+using ControllerConfig = std::variant<HandyConfig, LosParams, SmcParams, OpenLoopConfig>;
+inline constexpr Kinds<4> kControllerKinds = {{"handy", "los", "smc", "open_loop"}, true};
+static_assert(kControllerKinds.names.size() == std::variant_size_v<ControllerConfig>);
 
-/// Builds the controller; throws ConfigError (keys "controller.*") for configurations the
-/// vehicle cannot satisfy (e.g. a design rule of the Handy matrix).
-std::unique_ptr<Controller> BuildController(const ControllerConfig& config,
-                                            const ControllerBuildContext& context);
+/// "handy", "los", ...
+inline std::string ControllerKind(const ControllerConfig& c) {
+  return std::string(kControllerKinds.names[c.index()]);
+}
 
-/// [m] the tracking point E (body frame) whose errors the run logs.
-Vector3 ControllerTrackingPoint(const ControllerConfig& config);
-
-/// The solution name as configured ("roll", "yaw", "none", "auto", ...).
+/// What the run's solution is called: for kind handy the solution's name ("roll", "none";
+/// "auto" before the builder settles it), else "los-none", "los-ilos", "smc", "open_loop".
 std::string ControllerSolutionName(const ControllerConfig& config);
 
-/// The solution a run uses: for kind handy with solution "auto", the one picked for this
-/// vehicle's thrusters, the task and E (fewest task DOFs given up first, docs/vehicles.md),
-/// with why; otherwise the configured name and an empty `why`. Throws
-/// ConfigError("controller.solution") when "auto" finds no valid solution.
-struct ResolvedSolution {
-  std::string name;  ///< "roll", "yaw", "none", ...: never "auto"
-  std::string why;   ///< for "auto": which solutions were valid and why this one
-  DofMask freed = DofMask::Zero();
-};
-ResolvedSolution ResolveSolution(const ControllerConfig& config, const VehicleModel& model);
-
-/// The kinds the table knows, in table order.
-std::vector<std::string> ControllerKinds();
+// Fields of their own types (the archives of include/handy/io/archive.h call these).
+void ReadField(YamlReader& reader, const std::string& key, SolutionChoice* x, const RequiredSpec&);
+void WriteField(YAML::Node* map, const std::string& key, const SolutionChoice& x,
+                const RequiredSpec&);
+/// Reads `forces` or `steps` (exactly one), whatever `key` says.
+void ReadField(YamlReader& reader, const std::string& key, ThrustSchedule* x, const RequiredSpec&);
+/// Writes `forces` or `steps` into the map.
+void WriteField(YAML::Node* map, const std::string& key, const ThrustSchedule& x,
+                const RequiredSpec&);
 
 }  // namespace handy::io

@@ -1,43 +1,48 @@
-// Scenario files (scenarios/*.yaml): strict loading with --set overrides, and the resolved
-// scenario (every default explicit, the vehicle inline) that reproduces a run bit for bit.
-// Every key, unit and default is documented in docs/configuration.md.
+// Scenario files (scenarios/*.yaml): strict loading with --set overrides. Each section is a
+// struct that lists its fields once (its Serialize, include/handy/common/field.h); the
+// resolved scenario that reproduces a run is written from the same lists
+// (include/handy/io/resolved_scenario.h). Every key, unit and default is documented in
+// docs/configuration.md.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include "handy/io/controller_config.h"
 #include "handy/io/vehicle_file.h"
 #include "handy/io/yaml_reader.h"
+#include "handy/trajectory/trajectory.h"
 
 namespace handy::io {
 
-/// `trajectory:`. Angles in degrees as in the file; the builder converts them.
-struct TrajectoryConfig {
-  std::string kind = "seabed_scan";  ///< seabed_scan | straight_line
-  // seabed_scan
-  int rails = 3;
-  double rail_length = 10.0;  ///< [m]
-  double turn_radius = 1.5;   ///< [m]
-  bool first_turn_starboard = true;
-  std::string junctions = "arc";  ///< arc | eased (sin^2 easements, trajectory/easement.h)
-  double easement_length = 1.0;   ///< [m] each easement of an eased turn
-  // straight_line
-  double length = 20.0;  ///< [m]
-  // both
-  double speed = 0.25;              ///< [m/s]
-  double depth = 2.0;               ///< [m]
-  Vector2 start = Vector2::Zero();  ///< [m] north, east
-  double heading_deg = 0.0;         ///< [deg] first direction, from north to east
-  double ramp_time = 0.0;           ///< [s]
+/// `trajectory:`: the parameters of one kind (trajectory.h), named by kTrajectoryKinds.
+using TrajectoryConfig = std::variant<SeabedScanParams, StraightLineParams>;
+inline constexpr Kinds<2> kTrajectoryKinds = {{"seabed_scan", "straight_line"}};
+static_assert(kTrajectoryKinds.names.size() == std::variant_size_v<TrajectoryConfig>);
+
+/// `environment.current:`, constant and irrotational.
+struct CurrentConfig {
+  double speed = 0.0;          ///< [m/s]
+  double direction_deg = 0.0;  ///< [deg] direction the water flows toward, north to east
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("speed", &speed, NonNegative("m/s"));
+    a->Visit("direction_deg", &direction_deg, Finite("deg"));
+  }
 };
 
 /// `environment:`.
 struct EnvironmentConfig {
-  double current_speed = 0.0;          ///< [m/s]
-  double current_direction_deg = 0.0;  ///< [deg] direction the water flows toward
+  CurrentConfig current;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("current", &current);
+  }
 };
 
 /// `initial:`.
@@ -45,6 +50,12 @@ struct InitialConfig {
   Vector3 E_offset = Vector3::Zero();      ///< [m] NED offset of E from the reference start
   Vector3 attitude_deg = Vector3::Zero();  ///< [deg] roll, pitch, yaw relative to the reference
   std::optional<Vector6> nu;               ///< empty: auto, the reference's initial speed in surge
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("E_offset", &E_offset, Finite("m"));
+    a->Visit("attitude_deg", &attitude_deg, Finite("deg"));
+    a->Visit("nu", &nu, Finite("m/s, rad/s").OrWord("auto"));
+  }
 };
 
 /// `simulation:`.
@@ -53,7 +64,19 @@ struct SimulationSettings {
   std::optional<double> duration;  ///< [s]; empty: auto, the trajectory's own
   /// [s] metrics (peaks, RMS, effort) from this time on; 0: the whole run.
   double metrics_from = 0.0;
+  /// [m] the point (body frame) whose errors the run logs; empty: auto, the controller's E.
+  std::optional<Vector3> tracking_point;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("dt", &dt, Positive("s"));
+    a->Visit("duration", &duration, Positive("s").OrWord("auto"));
+    a->Visit("metrics_from", &metrics_from, NonNegative("s"));
+    a->Visit("tracking_point", &tracking_point, Finite("m").OrWord("auto"));
+  }
 };
+
+/// The spec of `vehicle:`: a vehicle file's path (relative to the scenario) or a vehicle map.
+struct VehicleFileOrMap {};
 
 struct Scenario {
   std::string name;
@@ -67,7 +90,26 @@ struct Scenario {
   /// The scenario file and the overrides applied, so that errors found later (building)
   /// name the right file or override.
   std::shared_ptr<const YamlSource> source;
+
+  /// The fields of the file (common/field.h); `vehicle` is a path or a map (ReadField below,
+  /// then ParseVehicle). A new section is one line here and its struct.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("name", &name, kRequired);
+    a->Visit("description", &description);
+    a->Visit("vehicle", &vehicle, VehicleFileOrMap{});
+    a->Visit("controller", &controller, kControllerKinds);
+    a->Visit("trajectory", &trajectory, kTrajectoryKinds);
+    a->Visit("environment", &environment);
+    a->Visit("initial", &initial);
+    a->Visit("simulation", &simulation);
+  }
 };
+
+void ReadField(YamlReader& reader, const std::string& key, VehicleSpec* vehicle,
+               const VehicleFileOrMap&);
+void WriteField(YAML::Node* map, const std::string& key, const VehicleSpec& vehicle,
+                const VehicleFileOrMap&);
 
 /// Loads a scenario file, applies the overrides ("KEY=VALUE", VALUE parsed as YAML) to the
 /// tree, then parses it strictly. A vehicle given as a path is read relative to the
@@ -78,10 +120,5 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 /// Parses a scenario tree (already overridden). `source` names the file for errors; relative
 /// vehicle paths are resolved against the directory of source->file.
 Scenario ParseScenario(const YAML::Node& root, std::shared_ptr<const YamlSource> source);
-
-/// The resolved scenario as YAML text: every key explicit, auto values replaced by the values
-/// used (initial.nu, simulation.duration, weight, buoyancy), the vehicle inline. Loading it
-/// gives a scenario whose run is bit for bit the same. Throws like BuildScenario.
-std::string ResolvedScenarioYaml(const Scenario& scenario);
 
 }  // namespace handy::io

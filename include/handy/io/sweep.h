@@ -175,14 +175,19 @@ struct SweepStat {
 /// The quantities summarised per group: the key in summary.json, the label in summary.md,
 /// and the value of a run (in the unit of the key's suffix).
 struct SweepQuantity {
-  const char* key;
-  const char* label;
-  double (*value)(const Metrics&);
+  std::string key;    ///< summary.json key: the metric's, in the table unit ("max_abs_e_x_mm")
+  std::string label;  ///< "peak e_x [mm]"
+  /// The metric (kMetricFields) in its table unit; null for the peak position error.
+  const MetricField* field = nullptr;
+  double Value(const Metrics& m) const;
 };
-/// max_abs_e_{x,y,z}_mm, max_abs_e_xyz_mm (the largest of the three: the peak of the
-/// infinity norm of E's position error), max_abs_e_psi_deg, max_abs_phi_deg,
-/// max_thruster_force_N.
+/// The metrics the summaries show (kInSummaries of kMetricFields, in the tables' units:
+/// max_abs_e_{x,y,z}_mm, max_abs_e_psi_deg, max_abs_phi_deg, max_abs_theta_deg,
+/// max_thruster_force_N) and, after the z peak, max_abs_e_xyz_mm: the largest of the three
+/// peaks, the peak of the infinity norm of E's position error.
 const std::vector<SweepQuantity>& SweepQuantities();
+/// The index of a quantity in SweepQuantities() by its key.
+size_t SweepQuantityIndex(std::string_view key);
 
 /// One grid point (or the whole sweep without a grid).
 struct SweepGroup {

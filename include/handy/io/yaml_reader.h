@@ -28,6 +28,7 @@
 #include <string_view>
 #include <vector>
 
+#include "handy/common/field.h"
 #include "handy/common/types.h"
 #include "handy/io/input_error.h"
 
@@ -47,23 +48,9 @@ struct YamlSource {
   std::vector<std::string> override_texts;
   /// Appended to file errors, e.g. " (the vehicle of scenarios/x.yaml)".
   std::string note;
-};
-
-/// Sign constraint of a number.
-enum class Sign { kAny, kPositive, kNonNegative, kNonPositive };
-
-/// What a number must be: sign, unit (for the message) and whether ±infinity is allowed.
-/// NaN is never accepted.
-struct NumberSpec {
-  Sign sign = Sign::kAny;
-  std::string_view unit = "";
-  bool allow_infinite = false;
-  /// A word also accepted in place of the number (e.g. "auto"), for the message only.
-  std::string_view or_word = "";
-  /// "a number > 0 [s]", "a finite number [m]", ...
-  std::string Describe() const;
-  /// True when x satisfies the spec.
-  bool Accepts(double x) const;
+  /// A scenario's vehicle file whose map was inlined for an override under `vehicle.` (its
+  /// other errors still name that file); empty otherwise.
+  std::string inlined_vehicle_file;
 };
 
 /// One --set KEY=VALUE override; VALUE is parsed as YAML.

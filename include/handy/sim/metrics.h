@@ -1,6 +1,8 @@
 // Summary numbers of a run (the quantities of metrics.json), from the logged samples.
 #pragma once
 
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "handy/sim/simulator.h"
@@ -22,6 +24,55 @@ struct Metrics {
   double final_e_x_m = 0.0, final_e_y_m = 0.0, final_e_z_m = 0.0;  ///< [m] at the last sample
   double final_e_psi_deg = 0.0;                                    ///< [deg]
   double from_s = 0.0;  ///< [s] peaks, RMS and effort count the samples with t >= from_s
+};
+
+/// Where a metric is shown besides metrics.json, runs.csv and comparison.json, which carry
+/// every one.
+enum MetricShown : unsigned {
+  kInTables = 1u,     ///< comparison.md
+  kInSummaries = 2u,  ///< the summaries handy run, compare and sweep print, sweep statistics
+};
+
+/// One number of Metrics as every output names it: the list below is the one place a metric
+/// is described, and the JSON, CSV and Markdown writers, the sweep statistics and the CLI
+/// summaries iterate it. A new metric: its member in Metrics, its value in ComputeMetrics,
+/// one line here (and its row in docs/configuration.md).
+struct MetricField {
+  std::string_view key;    ///< metrics.json, runs.csv, comparison.json key ("max_abs_e_x_m")
+  std::string_view label;  ///< heading in tables ("peak e_x")
+  std::string_view unit;   ///< unit of the tables' value ("mm")
+  double scale;            ///< the tables show scale * the member (m -> mm: 1e3)
+  int decimals;            ///< digits after the point in tables
+  double Metrics::*member;
+  unsigned shown;  ///< MetricShown flags
+
+  double Value(const Metrics& m) const noexcept { return m.*member; }
+  /// The value in the tables' unit.
+  double Scaled(const Metrics& m) const noexcept { return scale * (m.*member); }
+  /// "peak e_x [mm]".
+  std::string Heading() const { return std::string(label) + " [" + std::string(unit) + "]"; }
+};
+
+inline constexpr MetricField kMetricFields[] = {
+    {"max_abs_e_x_m", "peak e_x", "mm", 1e3, 2, &Metrics::max_abs_e_x_m, kInTables | kInSummaries},
+    {"max_abs_e_y_m", "peak e_y", "mm", 1e3, 2, &Metrics::max_abs_e_y_m, kInTables | kInSummaries},
+    {"max_abs_e_z_m", "peak e_z", "mm", 1e3, 2, &Metrics::max_abs_e_z_m, kInTables | kInSummaries},
+    {"rms_e_x_m", "RMS e_x", "mm", 1e3, 2, &Metrics::rms_e_x_m, kInTables},
+    {"rms_e_y_m", "RMS e_y", "mm", 1e3, 2, &Metrics::rms_e_y_m, kInTables},
+    {"rms_e_z_m", "RMS e_z", "mm", 1e3, 2, &Metrics::rms_e_z_m, kInTables},
+    {"max_abs_e_psi_deg", "peak yaw error", "deg", 1.0, 2, &Metrics::max_abs_e_psi_deg,
+     kInTables | kInSummaries},
+    {"max_abs_phi_deg", "peak roll", "deg", 1.0, 2, &Metrics::max_abs_phi_deg,
+     kInTables | kInSummaries},
+    {"max_abs_theta_deg", "peak pitch", "deg", 1.0, 2, &Metrics::max_abs_theta_deg,
+     kInTables | kInSummaries},
+    {"max_thruster_force_N", "peak thrust", "N", 1.0, 2, &Metrics::max_thruster_force_N,
+     kInTables | kInSummaries},
+    {"thrust_effort_N2s", "thrust effort", "N^2 s", 1.0, 1, &Metrics::thrust_effort_N2s, kInTables},
+    {"final_e_x_m", "final e_x", "mm", 1e3, 2, &Metrics::final_e_x_m, 0u},
+    {"final_e_y_m", "final e_y", "mm", 1e3, 2, &Metrics::final_e_y_m, 0u},
+    {"final_e_z_m", "final e_z", "mm", 1e3, 2, &Metrics::final_e_z_m, 0u},
+    {"final_e_psi_deg", "final yaw error", "deg", 1.0, 2, &Metrics::final_e_psi_deg, 0u},
 };
 
 /// Metrics of a log of samples t_0 .. t_N. The controls of samples 0 .. N-1 were applied

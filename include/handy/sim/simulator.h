@@ -50,13 +50,15 @@ struct Sample {
   double t = 0.0;
   Vector6 eta, nu;        ///< state at t
   Reference ref;          ///< reference at t
+  Vector6 eta_E;          ///< pose of E at t (eq. 5): position of E in NED, the attitude
   Vector6 error;          ///< eta_d - eta_E, angles wrapped, not masked
   ControlOutput control;  ///< control computed at t (held over [t, t+dt))
 };
 
 class Simulator {
  public:
-  /// Throws ConfigError on a bad configuration (dt <= 0, non-finite initial state, ...).
+  /// Throws ConfigError keyed by SimulationConfig's field ("dt", "eta0", "nu0", ...) on a bad
+  /// configuration (dt <= 0, non-finite initial state, pitch beyond the Euler limit, ...).
   Simulator(const VehicleModel& model, Controller& controller, const Trajectory& trajectory,
             const SimulationConfig& config);
 

@@ -79,8 +79,8 @@ struct EasedTurn {
 /// the sideways shift W(R) = 2 (Y_t(R) + R cos(L_t / (2 R))) (Y_t: the easement's own shift)
 /// grows with R from W_min = W(L_t / pi) (no arc left) to infinity: the root is unique and
 /// bracketed (TOMS 748, Boost.Math), to full double precision. Throws ConfigError at
-/// `trajectory.easement_length` when L_t <= 0 or the easement cannot fit (W < W_min: L_t above
-/// MaxEasementLength), and at `trajectory.turn_radius` when W <= 0.
+/// `easement_length` when L_t <= 0 or the easement cannot fit (W < W_min: L_t above
+/// MaxEasementLength), and at `turn_radius` when W <= 0.
 EasedTurn SolveEasedTurn(double spacing, double easement_length);
 
 /// [m] the longest easement an eased turn of rail spacing W can have (no arc left between its

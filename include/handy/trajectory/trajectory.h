@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "handy/common/field.h"
 #include "handy/common/types.h"
 #include "handy/trajectory/easement.h"
 
@@ -166,19 +167,52 @@ struct SeabedScanParams {
   double speed = 0.25;              ///< [m/s]
   double depth = 2.0;               ///< [m]
   Vector2 start = Vector2::Zero();  ///< [m] north, east of the first point
-  double heading = 0.0;             ///< [rad] direction of the first rail
+  double heading = 0.0;             ///< [rad] direction of the first rail (heading_deg in files)
   bool first_turn_starboard = true;
   double ramp_time = 0.0;  ///< [s]
+
+  /// The fields (common/field.h): the scenario's `trajectory:` map for kind seabed_scan.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("rails", &rails, AtLeast(1));
+    a->Visit("rail_length", &rail_length, Positive("m"));
+    a->Visit("turn_radius", &turn_radius, Positive("m"));
+    a->Visit("first_turn", &first_turn_starboard, kFirstTurnNames);
+    a->Visit("junctions", &junctions, kJunctionNames);
+    a->Visit("easement_length", &easement_length, Positive("m"));
+    a->Visit("speed", &speed, Positive("m/s"));
+    a->Visit("depth", &depth, Finite("m"));
+    a->Visit("start", &start, Finite("m"));
+    a->Visit("heading_deg", &heading, Degrees());
+    a->Visit("ramp_time", &ramp_time, NonNegative("s"));
+  }
+  static constexpr std::array<Choice<bool>, 2> kFirstTurnNames = {
+      {{true, "starboard"}, {false, "port"}}};
+  static constexpr std::array<Choice<Junctions>, 2> kJunctionNames = {
+      {{Junctions::kArc, "arc"}, {Junctions::kEased, "eased"}}};
 };
+/// Throws ConfigError keyed by the field ("rails") on a bad parameter.
 std::unique_ptr<PathTrajectory> MakeSeabedScan(const SeabedScanParams& p);
 
+/// One straight rail (the parallel-convergence task of Fig. 6).
 struct StraightLineParams {
-  double length = 20.0;  ///< [m]
-  double speed = 0.25;   ///< [m/s]
-  double depth = 2.0;    ///< [m]
-  Vector2 start = Vector2::Zero();
-  double heading = 0.0;  ///< [rad]
-  double ramp_time = 0.0;
+  double length = 20.0;             ///< [m]
+  double speed = 0.25;              ///< [m/s]
+  double depth = 2.0;               ///< [m]
+  Vector2 start = Vector2::Zero();  ///< [m] north, east
+  double heading = 0.0;             ///< [rad] (heading_deg in files)
+  double ramp_time = 0.0;           ///< [s]
+
+  /// The fields (common/field.h): the scenario's `trajectory:` map for kind straight_line.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("length", &length, Positive("m"));
+    a->Visit("speed", &speed, Positive("m/s"));
+    a->Visit("depth", &depth, Finite("m"));
+    a->Visit("start", &start, Finite("m"));
+    a->Visit("heading_deg", &heading, Degrees());
+    a->Visit("ramp_time", &ramp_time, NonNegative("s"));
+  }
 };
 std::unique_ptr<PathTrajectory> MakeStraightLine(const StraightLineParams& p);
 
