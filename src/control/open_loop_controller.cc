@@ -1,5 +1,7 @@
 #include "handy/control/open_loop_controller.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -7,15 +9,6 @@
 #include "handy/common/error.h"
 
 namespace handy {
-namespace {
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g", v);
-  return buf;
-}
-
-}  // namespace
 
 OpenLoopController::OpenLoopController(const std::vector<Thruster>& thrusters,
                                        const ThrustVector& forces)
@@ -31,32 +24,34 @@ OpenLoopController::OpenLoopController(const std::vector<Thruster>& thrusters,
 
 void OpenLoopController::Validate(const std::vector<Thruster>& thrusters) const {
   const bool constant = constant_;
-  if (steps_.empty()) throw ConfigError("controller.steps", "expected at least one step");
+  if (steps_.empty()) throw ConfigError("steps", "expected at least one step");
   for (size_t i = 0; i < steps_.size(); ++i) {
-    const std::string key =
-        constant ? std::string("controller.forces") : "controller.steps[" + std::to_string(i) + "]";
+    const std::string key = constant ? std::string("forces") : fmt::format("steps[{}]", i);
     const ThrustStep& s = steps_[i];
     if (!std::isfinite(s.t) || s.t < 0.0) {
-      throw ConfigError(key + ".t", "expected a finite time >= 0 [s], got " + Num(s.t));
+      throw ConfigError(key + ".t", fmt::format("expected a finite time >= 0 [s], got {}", s.t));
     }
     if (i > 0 && !(s.t > steps_[i - 1].t)) {
-      throw ConfigError(key + ".t", "step times must increase strictly: " + Num(s.t) + " s after " +
-                                        Num(steps_[i - 1].t) + " s");
+      throw ConfigError(key + ".t", fmt::format("step times must increase strictly: {} s after {} s",
+                                                s.t, steps_[i - 1].t));
     }
     const std::string fkey = constant ? key : key + ".forces";
     if (s.forces.size() != static_cast<Eigen::Index>(thrusters.size())) {
-      throw ConfigError(fkey, "expected " + std::to_string(thrusters.size()) +
-                                  " forces (one per thruster), got " +
-                                  std::to_string(s.forces.size()));
+      throw ConfigError(fkey, fmt::format("expected {} forces (one per thruster), got {}",
+                                          thrusters.size(), s.forces.size()));
     }
     for (size_t k = 0; k < thrusters.size(); ++k) {
       const double f = s.forces(static_cast<Eigen::Index>(k));
       const Thruster& th = thrusters[k];
-      const std::string where = fkey + "[" + std::to_string(k) + "] (" + th.name + ")";
-      if (!std::isfinite(f)) throw ConfigError(where, "expected a finite force [N]");
-      if (!(f >= th.min_force && f <= th.max_force)) {
-        throw ConfigError(where, Num(f) + " N is outside the thruster's limits [" +
-                                     Num(th.min_force) + ", " + Num(th.max_force) + "] N");
+      const std::string where = fmt::format("{}[{}]", fkey, k);
+      if (!std::isfinite(f)) {
+        throw ConfigError(
+            where, fmt::format("expected a finite force [N] (thruster {}), got {}", th.name, f));
+      }
+      if (!(f >= th.min_force && f <= th.max_force)) {  // finite-first
+        throw ConfigError(where, fmt::format("{} N is outside the thruster's limits [{}, {}] N "
+                                             "(thruster {})",
+                                             f, th.min_force, th.max_force, th.name));
       }
     }
   }

@@ -71,9 +71,9 @@ ControllerKind HandyKind(const char* name, const DofMask& freed) {
       [freed](const ControllerSetup& s) {
         return std::make_unique<HandyController>(s.model, testing::PaperControllerParams(freed));
       },
-      {{"zero inner-loop gain", "K", with([](HandyControllerParams& p) { p.K(2) = 0.0; })},
-       {"negative outer-loop gain", "Kp", with([](HandyControllerParams& p) { p.Kp(0) = -1.0; })},
-       {"NaN integral gain", "Ki", with([](HandyControllerParams& p) { p.Ki(1) = kNaN; })},
+      {{"zero inner-loop gain", "K[2]", with([](HandyControllerParams& p) { p.K(2) = 0.0; })},
+       {"negative outer-loop gain", "Kp[0]", with([](HandyControllerParams& p) { p.Kp(0) = -1.0; })},
+       {"NaN integral gain", "Ki[1]", with([](HandyControllerParams& p) { p.Ki(1) = kNaN; })},
        {"E at the origin (rule 1)", "tracking_point",
         with([](HandyControllerParams& p) { p.tracking_point.setZero(); })}}};
 }
@@ -204,11 +204,11 @@ ControllerKind SmcKind() {
           [](const ControllerSetup& s) {
             return std::make_unique<SlidingModeController>(s.model, SmcParams{});
           },
-          {{"zero boundary layer", "boundary_layer[2]",
+          {{"zero boundary layer", "boundary_layer.roll",
             with([](SmcParams& p) { p.boundary_layer(2) = 0.0; })},
-           {"negative reaching gain", "reaching_gain[0]",
+           {"negative reaching gain", "reaching_gain.surge",
             with([](SmcParams& p) { p.reaching_gain(0) = -0.1; })},
-           {"NaN tracking point", "tracking_point",
+           {"NaN tracking point", "tracking_point[0]",
             with([](SmcParams& p) { p.tracking_point.x() = kNaN; })},
            {"a vehicle without T4", "thrusters", [](const ControllerSetup& s) {
               VehicleParams vp = s.model->params();
@@ -239,7 +239,7 @@ ControllerKind OpenLoopKind() {
             [](const ControllerSetup& s) {
               OpenLoopController c(s.model->params().thrusters, Forces({1, 2, 3}));
             }},
-           {"a NaN force", "forces[1] (T2)",
+           {"a NaN force", "forces[1]",
             [](const ControllerSetup& s) {
               OpenLoopController c(s.model->params().thrusters, Forces({0, kNaN, 0, 0}));
             }},

@@ -111,26 +111,27 @@ TEST(OpenLoop, BadForcesNameTheKey) {
   };
   EXPECT_EQ(key_of([&] {
               OpenLoopController(t, Forces({1, 2, 3}));
-            }).substr(0, 19),
-            "controller.forces |");
+            }).substr(0, 8),
+            "forces |");
   const std::string over = key_of([&] { OpenLoopController(t, Forces({0, 25, 0, 0})); });
-  EXPECT_NE(over.find("controller.forces[1] (T2)"), std::string::npos) << over;
+  EXPECT_EQ(over.rfind("forces[1] | ", 0), 0u) << over;  // the core's own key; io adds controller.
   EXPECT_NE(over.find("outside the thruster's limits"), std::string::npos) << over;
+  EXPECT_NE(over.find("(thruster T2)"), std::string::npos) << over;
   const std::string nan = key_of([&] { OpenLoopController(t, Forces({0, NAN, 0, 0})); });
-  EXPECT_NE(nan.find("controller.forces[1] (T2)"), std::string::npos) << nan;
+  EXPECT_EQ(nan.rfind("forces[1] | ", 0), 0u) << nan;
+  EXPECT_NE(nan.find("(thruster T2)"), std::string::npos) << nan;
   const std::string order = key_of([&] {
     OpenLoopController(
         t, std::vector<ThrustStep>{{2.0, Forces({0, 0, 0, 0})}, {1.0, Forces({0, 0, 0, 0})}});
   });
-  EXPECT_NE(order.find("controller.steps[1].t"), std::string::npos) << order;
+  EXPECT_EQ(order.rfind("steps[1].t | ", 0), 0u) << order;
   const std::string count = key_of([&] {
     OpenLoopController(t,
                        std::vector<ThrustStep>{{0.0, Forces({0, 0, 0, 0})}, {1.0, Forces({0, 0})}});
   });
-  EXPECT_NE(count.find("controller.steps[1].forces"), std::string::npos) << count;
-  EXPECT_NE(
-      key_of([&] { OpenLoopController(t, std::vector<ThrustStep>{}); }).find("controller.steps"),
-      std::string::npos);
+  EXPECT_EQ(count.rfind("steps[1].forces | ", 0), 0u) << count;
+  EXPECT_EQ(key_of([&] { OpenLoopController(t, std::vector<ThrustStep>{}); }).rfind("steps | ", 0),
+            0u);
 }
 
 }  // namespace

@@ -19,11 +19,12 @@ struct ThrustStep {
 
 class OpenLoopController final : public Controller {
  public:
-  /// Constant forces from t = 0. Throws ConfigError("controller.forces", ...) when the count
-  /// differs from the thrusters', a force is not finite, or it lies outside a thruster's limits.
+  /// Constant forces from t = 0. Throws ConfigError("forces", ...) when the count differs
+  /// from the thrusters', a force is not finite, or it lies outside a thruster's limits
+  /// (key "forces[k]", the message names the thruster).
   OpenLoopController(const std::vector<Thruster>& thrusters, const ThrustVector& forces);
-  /// Steps with strictly increasing t_i >= 0 (key "controller.steps[i]..."). Before the first
-  /// step the forces are zero.
+  /// Steps with strictly increasing t_i >= 0 (keys "steps[i].t", "steps[i].forces[k]"). Before
+  /// the first step the forces are zero.
   OpenLoopController(const std::vector<Thruster>& thrusters, std::vector<ThrustStep> steps);
 
   std::string_view name() const noexcept override { return "open_loop"; }
@@ -39,7 +40,7 @@ class OpenLoopController final : public Controller {
 
   ConfigMatrix B_;
   std::vector<ThrustStep> steps_;
-  bool constant_ = false;  ///< built from constant forces (error keys say controller.forces)
+  bool constant_ = false;  ///< built from constant forces (error keys say forces)
 };
 
 }  // namespace handy
