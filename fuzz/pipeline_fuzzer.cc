@@ -44,7 +44,7 @@ void RunOneScenario(const std::string& path) {
   io::Scenario s = io::LoadScenario(path);
   {
     const auto trajectory = io::BuildTrajectory(s);
-    const double duration = io::RunDuration(s, *trajectory);
+    const double duration = s.simulation.duration.value_or(trajectory->duration());
     s.simulation.duration = std::min(duration, static_cast<double>(kMaxSteps) * s.simulation.dt);
   }
   const io::RunResult r = io::RunScenario(s);

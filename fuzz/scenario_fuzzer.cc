@@ -5,6 +5,7 @@
 
 #include "fuzz_common.h"
 #include "handy/io/builder.h"
+#include "handy/io/resolved_scenario.h"
 #include "handy/io/scenario.h"
 #include "handy/sim/simulator.h"
 

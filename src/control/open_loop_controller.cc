@@ -32,8 +32,9 @@ void OpenLoopController::Validate(const std::vector<Thruster>& thrusters) const 
       throw ConfigError(key + ".t", fmt::format("expected a finite time >= 0 [s], got {}", s.t));
     }
     if (i > 0 && !(s.t > steps_[i - 1].t)) {
-      throw ConfigError(key + ".t", fmt::format("step times must increase strictly: {} s after {} s",
-                                                s.t, steps_[i - 1].t));
+      throw ConfigError(
+          key + ".t",
+          fmt::format("step times must increase strictly: {} s after {} s", s.t, steps_[i - 1].t));
     }
     const std::string fkey = constant ? key : key + ".forces";
     if (s.forces.size() != static_cast<Eigen::Index>(thrusters.size())) {

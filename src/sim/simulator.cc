@@ -48,10 +48,11 @@ Simulator::Simulator(const VehicleModel& model, Controller& controller,
   // The step count in double first: a tiny dt must not overflow the conversion to long.
   const double steps = std::ceil(duration_ / config_.dt - 1e-9);
   if (!(steps <= static_cast<double>(config_.max_steps))) {
-    throw ConfigError("dt", fmt::format("the run would take {:.3g} steps (duration {} s / dt {} s), "
-                                        "more than the limit of {} steps; expected a larger time "
-                                        "step or a shorter duration",
-                                        steps, duration_, config_.dt, config_.max_steps));
+    throw ConfigError("dt",
+                      fmt::format("the run would take {:.3g} steps (duration {} s / dt {} s), "
+                                  "more than the limit of {} steps; expected a larger time "
+                                  "step or a shorter duration",
+                                  steps, duration_, config_.dt, config_.max_steps));
   }
   num_steps_ = static_cast<long>(steps);
   if (num_steps_ < 1) throw ConfigError("duration", "the run has no step");

@@ -66,16 +66,17 @@ ControllerKind HandyKind(const char* name, const DofMask& freed) {
       HandyController c(s.model, p);
     };
   };
-  return {
-      name,
-      [freed](const ControllerSetup& s) {
-        return std::make_unique<HandyController>(s.model, testing::PaperControllerParams(freed));
-      },
-      {{"zero inner-loop gain", "K[2]", with([](HandyControllerParams& p) { p.K(2) = 0.0; })},
-       {"negative outer-loop gain", "Kp[0]", with([](HandyControllerParams& p) { p.Kp(0) = -1.0; })},
-       {"NaN integral gain", "Ki[1]", with([](HandyControllerParams& p) { p.Ki(1) = kNaN; })},
-       {"E at the origin (rule 1)", "tracking_point",
-        with([](HandyControllerParams& p) { p.tracking_point.setZero(); })}}};
+  return {name,
+          [freed](const ControllerSetup& s) {
+            return std::make_unique<HandyController>(s.model,
+                                                     testing::PaperControllerParams(freed));
+          },
+          {{"zero inner-loop gain", "K[2]", with([](HandyControllerParams& p) { p.K(2) = 0.0; })},
+           {"negative outer-loop gain", "Kp[0]",
+            with([](HandyControllerParams& p) { p.Kp(0) = -1.0; })},
+           {"NaN integral gain", "Ki[1]", with([](HandyControllerParams& p) { p.Ki(1) = kNaN; })},
+           {"E at the origin (rule 1)", "tracking_point",
+            with([](HandyControllerParams& p) { p.tracking_point.setZero(); })}}};
 }
 
 /// H_p with a robust inner loop (control/inner_loop.h) or a bounded compensation

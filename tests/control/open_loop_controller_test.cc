@@ -109,10 +109,7 @@ TEST(OpenLoop, BadForcesNameTheKey) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(key_of([&] {
-              OpenLoopController(t, Forces({1, 2, 3}));
-            }).substr(0, 8),
-            "forces |");
+  EXPECT_EQ(key_of([&] { OpenLoopController(t, Forces({1, 2, 3})); }).substr(0, 8), "forces |");
   const std::string over = key_of([&] { OpenLoopController(t, Forces({0, 25, 0, 0})); });
   EXPECT_EQ(over.rfind("forces[1] | ", 0), 0u) << over;  // the core's own key; io adds controller.
   EXPECT_NE(over.find("outside the thruster's limits"), std::string::npos) << over;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "handy/common/angles.h"
 #include "handy/io/input_error.h"
 #include "handy/io/scenario.h"
 #include "testing/cli.h"
@@ -127,11 +128,11 @@ TEST(UnsharedTree, LoadScenarioSetChangesOnlyTheNamedKey) {
                                            "trajectory: {heading_deg: &h 10}\n"
                                            "environment: {current: {direction_deg: *h}}\n");
   const Scenario plain = LoadScenario(f);
-  EXPECT_EQ(plain.trajectory.heading_deg, 10.0);
-  EXPECT_EQ(plain.environment.current_direction_deg, 10.0);
+  EXPECT_EQ(std::get<SeabedScanParams>(plain.trajectory).heading, Rad(10.0));
+  EXPECT_EQ(plain.environment.current.direction_deg, 10.0);
   const Scenario s = LoadScenario(f, {"trajectory.heading_deg=30"});
-  EXPECT_EQ(s.trajectory.heading_deg, 30.0);
-  EXPECT_EQ(s.environment.current_direction_deg, 10.0);  // the alias keeps the anchor's value
+  EXPECT_EQ(std::get<SeabedScanParams>(s.trajectory).heading, Rad(30.0));
+  EXPECT_EQ(s.environment.current.direction_deg, 10.0);  // the alias keeps the anchor's value
 }
 
 TEST(UnsharedTree, AnAliasBombIsAnErrorNotAnExplosion) {

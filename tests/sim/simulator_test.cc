@@ -228,17 +228,17 @@ TEST(Simulator, ATinyStepIsRefusedBeforeTheStepCountOverflows) {
   SimulationConfig sc = testing::PaperStart();
   sc.dt = 1e-300;  // 157.7 s / 1e-300 does not fit in a long (UB before the check)
   std::string message;
-  EXPECT_EQ(SimulatorErrorKey(sc, &message), "simulation.dt");
+  EXPECT_EQ(SimulatorErrorKey(sc, &message), "dt");  // the core names its own key
   EXPECT_NE(message.find("steps"), std::string::npos) << message;
-  sc.dt = 1e-7;  // 1.6e9 steps: above the default limit of 1e9
-  EXPECT_EQ(SimulatorErrorKey(sc), "simulation.dt");
+  sc.dt = 1e-7;                            // 1.6e9 steps: above the default limit of 1e9
+  EXPECT_EQ(SimulatorErrorKey(sc), "dt");  // the core names its own key
   sc.max_steps = 2000000000;
   EXPECT_EQ(SimulatorErrorKey(sc), "");  // the limit is the config's
   sc.dt = 0.01;
   sc.max_steps = 15770;  // the paper task exactly: allowed
   EXPECT_EQ(SimulatorErrorKey(sc), "");
   sc.max_steps = 15769;
-  EXPECT_EQ(SimulatorErrorKey(sc), "simulation.dt");
+  EXPECT_EQ(SimulatorErrorKey(sc), "dt");  // the core names its own key
 }
 
 TEST(Simulator, AStepLongerThanTheDurationIsRefused) {
@@ -246,7 +246,7 @@ TEST(Simulator, AStepLongerThanTheDurationIsRefused) {
   sc.duration = 0.5;
   sc.dt = 1.0;  // one step would simulate twice the duration
   std::string message;
-  EXPECT_EQ(SimulatorErrorKey(sc, &message), "simulation.dt");
+  EXPECT_EQ(SimulatorErrorKey(sc, &message), "dt");  // the core names its own key
   EXPECT_NE(message.find("duration"), std::string::npos) << message;
   sc.dt = 0.5;  // one step of exactly the duration is a run
   EXPECT_EQ(SimulatorErrorKey(sc), "");

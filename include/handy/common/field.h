@@ -24,7 +24,7 @@
 //
 // ADDING A KEY to a section is one line: give the struct the member (default and unit in its
 // comment), add `a->Visit("my_gain", &my_gain, Positive("1/s"));` to its Serialize, and add
-// the key's row to docs/configuration.md (tests/io/fields_documented_test.cc fails until it
+// the key's row to docs/configuration.md (tests/io/archive_test.cc fails until it
 // is there). A new SECTION is a struct with its own Serialize, visited by its parent as
 // `a->Visit("plant", &plant);` (a map in the file; absent: the struct's defaults).
 //

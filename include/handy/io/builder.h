@@ -1,8 +1,9 @@
 // From a Scenario to the objects the simulator runs: vehicle model, trajectory, controller,
 // SimulationConfig and the Simulator over them. Every decision the files leave open is taken
 // here, once, and carried in the BuiltScenario: the solution `auto` picks, the duration, the
-// initial velocity, the point whose errors are logged (docs/conventions.md section 4 for the start). The core's errors (ConfigError, keyed
-// in the core's own words: "lookahead", "dt") become InputErrors at the scenario's key
+// initial velocity, the point whose errors are logged (docs/conventions.md section 4 for the
+// start). The core's errors (ConfigError, keyed in the core's own words: "lookahead", "dt") become
+// InputErrors at the scenario's key
 // ("controller.lookahead", "simulation.dt") in one place, ScenarioInputError.
 #pragma once
 
