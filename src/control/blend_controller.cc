@@ -7,6 +7,7 @@
 
 #include "handy/common/angles.h"
 #include "handy/common/error.h"
+#include "handy/guidance/handy_matrix.h"
 
 namespace handy {
 namespace {
@@ -25,48 +26,41 @@ int OnlyRotation(const DofMask& freed) {
 }  // namespace
 
 void ValidateBlendParams(const BlendParams& p) {
-  if (!(p.weight >= 0.0 && p.weight <= 1.0)) {
-    throw ConfigError("controller.blend.weight",
-                      fmt::format("expected a number in [0, 1], got {}", p.weight));
+  FieldValidator("blend").Visit("", &p);  // signs, finite numbers (weight_rate may be +inf)
+  if (!(p.weight <= 1.0)) {
+    throw ConfigError("blend.weight", fmt::format("expected a number in [0, 1], got {}", p.weight));
   }
-  if (!(p.weight_rate > 0.0)) {  // +inf allowed: a jumps to its target
+  if (OnlyRotation(p.second) < 0) {
     throw ConfigError(
-        "controller.blend.weight_rate",
-        fmt::format("expected a number > 0 [1/s] (.inf: no bound), got {}", p.weight_rate));
-  }
-  if (OnlyRotation(p.first) < 0) {
-    throw ConfigError("controller.solution",
-                      "a blend needs a first solution that frees one rotation (roll, yaw or "
-                      "pitch)");
-  }
-  if (OnlyRotation(p.second) < 0 || p.first == p.second) {
-    throw ConfigError("controller.blend.second",
-                      "expected one rotation other than the first solution's (e.g. yaw with "
-                      "solution: roll)");
-  }
-  if (p.policy == BlendPolicy::kBalance) {
-    RequirePositive(p.bound_first, "controller.blend.bound_first_deg", "deg");
-    RequirePositive(p.bound_second, "controller.blend.bound_second_deg", "deg");
-    const std::pair<double, const char*> finite[] = {{p.bias, "bias"},
-                                                     {p.turn_bias, "turn_bias"},
-                                                     {p.first_gain, "first_gain"},
-                                                     {p.second_gain, "second_gain"},
-                                                     {p.second_rate_gain, "second_rate_gain"},
-                                                     {p.cross_gain, "cross_gain"},
-                                                     {p.sway_gain, "sway_gain"}};
-    for (const auto& [v, key] : finite) {
-      if (!std::isfinite(v)) {
-        throw ConfigError(std::string("controller.blend.") + key,
-                          fmt::format("expected a finite number, got {}", v));
-      }
-    }
+        "blend.second",
+        fmt::format("expected one rotation (roll, yaw or pitch), got {}", DofListString(p.second)));
   }
 }
 
+namespace {
+
+// The checks that need the first solution as well.
+const BlendParams& CheckedBlend(const BlendParams& p) {
+  ValidateBlendParams(p);
+  if (OnlyRotation(p.first) < 0) {
+    throw ConfigError("solution",
+                      "a blend needs a first solution that frees one rotation (roll, yaw or "
+                      "pitch)");
+  }
+  if (p.first == p.second) {
+    throw ConfigError("blend.second",
+                      "expected one rotation other than the first solution's (e.g. yaw with "
+                      "solution: roll)");
+  }
+  return p;
+}
+
+}  // namespace
+
 BlendController::BlendController(std::shared_ptr<const VehicleModel> model,
                                  const HandyControllerParams& base, const BlendParams& p)
-    : params_(p),
-      first_((ValidateBlendParams(p), model), With(base, p.first)),
+    : params_(CheckedBlend(p)),
+      first_(model, With(base, p.first)),
       second_(model, With(base, p.second)),
       allocator_(model->params().thrusters) {
   first_dof_ = OnlyRotation(p.first);
@@ -77,7 +71,7 @@ BlendController::BlendController(std::shared_ptr<const VehicleModel> model,
   for (int i = 0; i < 3; ++i) {
     if (base.task(i) != 0.0 && h_OB(i) == 0.0) {
       if (lacking_dof_ >= 0 && p.policy == BlendPolicy::kBalance) {
-        throw ConfigError("controller.blend.policy",
+        throw ConfigError("blend.policy",
                           "the balance policy needs exactly one task translation that no "
                           "thruster gives; this vehicle lacks several");
       }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "handy/common/angles.h"
 #include "handy/common/error.h"
 #include "handy/guidance/handy_matrix.h"
 
@@ -34,18 +35,21 @@ HandyController::HandyController(std::shared_ptr<const VehicleModel> model,
                                  const HandyControllerParams& p)
     : model_(std::move(model)), params_(p) {
   ValidateFields(p);  // gains > 0 (Ki >= 0: paper section 3.1), finite E, task a 0/1 mask
+  ValidateSuperTwisting(p.super_twisting);  // alpha >= alpha_min, whatever the inner loop
   solution_ = ResolveHandySolution(*model_, p);
   guidance_ = KinematicGuidance(p.tracking_point, solution_.H, solution_.h_E, p.Kp, p.Ki);
   allocator_ = ThrustAllocator(model_->params().thrusters);
   inner_ = InnerLoopLaw(p.inner_loop, p.K, solution_.h_OB, p.sliding_mode, p.super_twisting);
+  if (!(p.bounded.angle < kPi / 2.0)) {
+    throw ConfigError("bounded.angle_deg", fmt::format("expected a bound below 90 deg (0: off), "
+                                                       "got {}",
+                                                       Deg(p.bounded.angle)));
+  }
   if (p.bounded.active()) {
     if (p.freed_rotations.isZero()) {
-      throw ConfigError("controller.bounded",
+      throw ConfigError("bounded",
                         "bounds a compensating rotation: needs a solution that frees one");
     }
-    RequireNonNegative(p.bounded.angle, "controller.bounded.angle_deg", "rad");
-    RequireNonNegative(p.bounded.correction_speed, "controller.bounded.correction_speed", "m/s");
-    RequirePositive(p.bounded.barrier_rate, "controller.bounded.barrier_rate", "1/s");
     guidance_.set_bound(p.bounded, p.freed_rotations);
   }
 }

@@ -10,45 +10,27 @@
 namespace handy {
 namespace {
 
-double Sign(double x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+double SignOf(double x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
-void RequireEach(const Vector6& v, const std::string& key, const char* unit, bool allow_zero) {
+}  // namespace
+
+void ValidateSuperTwisting(const SuperTwistingParams& p) {
+  FieldValidator("super_twisting").Visit("", &p);
   for (int i = 0; i < 6; ++i) {
-    const std::string k = fmt::format("{}[{}]", key, i);
-    if (allow_zero) {
-      RequireNonNegative(v(i), k, unit);
-    } else {
-      RequirePositive(v(i), k, unit);
+    if (p.alpha(i) < p.alpha_min(i)) {
+      throw ConfigError(
+          fmt::format("super_twisting.alpha[{}]", i),
+          fmt::format("expected alpha >= alpha_min ({}), got {}", p.alpha_min(i), p.alpha(i)));
     }
   }
 }
-
-}  // namespace
 
 InnerLoopLaw::InnerLoopLaw(InnerLoop kind, const Vector6& K, const DofMask& h_OB,
                            const SlidingModeParams& sliding_mode,
                            const SuperTwistingParams& super_twisting)
     : kind_(kind), K_(K), robust_(h_OB), sm_(sliding_mode), st_(super_twisting) {
-  if (kind_ == InnerLoop::kSlidingMode) {
-    RequireEach(sm_.gain, "controller.sliding_mode.gain", "m/s^2 | rad/s^2", false);
-    RequireEach(sm_.boundary_layer, "controller.sliding_mode.boundary_layer", "m/s | rad/s", false);
-  }
-  if (kind_ == InnerLoop::kSuperTwisting) {
-    const std::string p = "controller.super_twisting.";
-    RequireEach(st_.alpha, p + "alpha", "L^(1/2)/s^(3/2)", false);
-    RequireEach(st_.alpha_min, p + "alpha_min", "L^(1/2)/s^(3/2)", false);
-    RequireEach(st_.alpha_rate, p + "alpha_rate", "L^(1/2)/s^(5/2)", true);
-    RequireEach(st_.band, p + "band", "L/s", false);
-    RequireEach(st_.epsilon, p + "epsilon", "L^(1/2)/s^(3/2)", false);
-    RequireEach(st_.lambda, p + "lambda", "L/s^3", true);
-    for (int i = 0; i < 6; ++i) {
-      if (st_.alpha(i) < st_.alpha_min(i)) {
-        throw ConfigError(fmt::format("{}alpha[{}]", p, i),
-                          fmt::format("expected alpha >= alpha_min ({}), got {}", st_.alpha_min(i),
-                                      st_.alpha(i)));
-      }
-    }
-  }
+  if (kind_ == InnerLoop::kSlidingMode) FieldValidator("sliding_mode").Visit("", &sm_);
+  if (kind_ == InnerLoop::kSuperTwisting) ValidateSuperTwisting(st_);
   Reset();
 }
 
@@ -77,7 +59,7 @@ Vector6 InnerLoopLaw::Correction(const Vector6& s) const noexcept {
     case InnerLoop::kSuperTwisting:
       for (int i = 0; i < 6; ++i) {
         if (robust_(i) == 0.0) continue;
-        a(i) = -state_.alpha(i) * std::sqrt(std::abs(s(i))) * Sign(s(i)) + state_.w(i);
+        a(i) = -state_.alpha(i) * std::sqrt(std::abs(s(i))) * SignOf(s(i)) + state_.w(i);
       }
       break;
   }
@@ -89,8 +71,9 @@ void InnerLoopLaw::Advance(const Vector6& s, double dt) noexcept {
   const Vector6 beta = Beta();  // with alpha at t_k
   for (int i = 0; i < 6; ++i) {
     if (robust_(i) == 0.0) continue;
-    state_.w(i) -= dt * 0.5 * beta(i) * Sign(s(i));
-    const double a = state_.alpha(i) + dt * st_.alpha_rate(i) * Sign(std::abs(s(i)) - st_.band(i));
+    state_.w(i) -= dt * 0.5 * beta(i) * SignOf(s(i));
+    const double a =
+        state_.alpha(i) + dt * st_.alpha_rate(i) * SignOf(std::abs(s(i)) - st_.band(i));
     state_.alpha(i) = a < st_.alpha_min(i) ? st_.alpha_min(i) : a;
   }
 }
@@ -100,7 +83,7 @@ void CheckInnerLoopSampling(InnerLoop kind, const SlidingModeParams& sm, double 
   for (int i = 0; i < 6; ++i) {
     const double slope = sm.gain(i) / sm.boundary_layer(i);
     if (slope * dt > 1.0) {
-      throw ConfigError(fmt::format("controller.sliding_mode.gain[{}]", i),
+      throw ConfigError(fmt::format("sliding_mode.gain[{}]", i),
                         fmt::format("gain / boundary_layer = {} 1/s exceeds 1/dt = {} 1/s: the "
                                     "sampled law would overshoot its boundary layer; lower the "
                                     "gain or widen the layer",

@@ -41,7 +41,8 @@ void YamlReadArchive::Visit(std::string_view key_view, double* x, const NumberSp
     return;
   }
   if (spec.degrees) {
-    *x = Rad(spec.required ? r_.Number(key, spec) : r_.Number(key, Deg(*x), spec));
+    // Absent: the member keeps its default as it is (Rad(Deg(x)) may differ from x by an ulp).
+    if (spec.required || r_.Has(key)) *x = Rad(r_.Number(key, spec.Required()));
     return;
   }
   *x = spec.required ? r_.Number(key, spec) : r_.Number(key, *x, spec);

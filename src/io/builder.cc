@@ -65,10 +65,20 @@ ConfigError WithValidSolutions(const DesignRuleError& e, const HandyConfig& c,
 }
 
 std::unique_ptr<Controller> BuildHandy(const HandyConfig& c, const ResolvedSolution& solution,
-                                       const std::shared_ptr<const VehicleModel>& model) {
+                                       const std::shared_ptr<const VehicleModel>& model,
+                                       double dt) {
   HandyControllerParams p = c.params;
   p.freed_rotations = solution.freed;
+  CheckInnerLoopSampling(p.inner_loop, p.sliding_mode, dt);
+  ValidateBlendParams(c.blend.params);  // checked whether blending or not, as it is read
   try {
+    if (c.blend.policy != BlendMode::kOff) {  // two Handy controllers: solution and blend.second
+      BlendParams b = c.blend.params;
+      b.first = p.freed_rotations;
+      b.policy =
+          c.blend.policy == BlendMode::kBalance ? BlendPolicy::kBalance : BlendPolicy::kConstant;
+      return std::make_unique<BlendController>(model, p, b);
+    }
     return std::make_unique<HandyController>(model, p);
   } catch (const DesignRuleError& e) {
     throw WithValidSolutions(e, c, *model);
@@ -99,11 +109,11 @@ std::unique_ptr<Controller> BuildOpenLoop(const OpenLoopConfig& c, const Vehicle
 std::unique_ptr<Controller> BuildController(const ControllerConfig& config,
                                             const Trajectory& trajectory,
                                             const std::shared_ptr<const VehicleModel>& model,
-                                            ResolvedSolution* solution) {
+                                            double dt, ResolvedSolution* solution) {
   solution->name = ControllerSolutionName(config);
   if (const auto* h = std::get_if<HandyConfig>(&config)) {
     *solution = ResolveSolution(*h, *model);
-    return BuildHandy(*h, *solution, model);
+    return BuildHandy(*h, *solution, model, dt);
   }
   if (const auto* los = std::get_if<LosParams>(&config)) return BuildLos(*los, trajectory, model);
   if (const auto* smc = std::get_if<SmcParams>(&config)) {
@@ -152,7 +162,8 @@ BuiltScenario BuildScenario(const Scenario& s) {
   }
   b.trajectory = BuildTrajectory(s);
   try {
-    b.controller = BuildController(s.controller, *b.trajectory, b.model, &b.solution);
+    b.controller =
+        BuildController(s.controller, *b.trajectory, b.model, s.simulation.dt, &b.solution);
   } catch (const ConfigError& e) {
     throw ScenarioInputError(s, "controller", e);
   }

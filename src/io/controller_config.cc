@@ -98,4 +98,11 @@ std::string ControllerSolutionName(const ControllerConfig& c) {
   return ControllerKind(c);
 }
 
+Vector3 ConfiguredTrackingPoint(const ControllerConfig& c) {
+  if (const auto* h = std::get_if<HandyConfig>(&c)) return h->params.tracking_point;
+  if (const auto* los = std::get_if<LosParams>(&c)) return los->tracking_point;
+  if (const auto* smc = std::get_if<SmcParams>(&c)) return smc->tracking_point;
+  return Vector3::Zero();
+}
+
 }  // namespace handy::io

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "handy/common/error.h"
+#include "handy/common/field.h"
 #include "handy/io/controller_config.h"
 #include "handy/io/input_error.h"
 #include "handy/io/run.h"
@@ -157,8 +158,8 @@ TrackingPointRefinement RefineTrackingPoint(const TrackingPointProblem& problem,
                     "got x_E = {}, z_E = {}",
                     o.lower.x(), o.upper.x(), o.lower.y(), o.upper.y(), xz.x(), xz.y()));
   }
-  RequirePositive(o.initial_step, "refine.initial_step", "m");
-  RequirePositive(o.x_tolerance, "refine.x_tolerance", "m");
+  RequireNumber("refine.initial_step", o.initial_step, Positive("m"));
+  RequireNumber("refine.x_tolerance", o.x_tolerance, Positive("m"));
   if (o.max_evaluations < 1) {
     throw ConfigError("refine.max_evaluations", "expected at least 1 evaluation");
   }
@@ -331,7 +332,7 @@ std::vector<TrackingPointOptimum> OptimizeTrackingPoint(
     // y_E is not on the grid: the base scenario's (with the study's overrides).
     const SweepRun& first = runs[members[k].front()];
     const double y_E =
-        ControllerTrackingPoint(LoadScenario(sweep.base, first.overrides).controller).y();
+        ConfiguredTrackingPoint(LoadScenario(sweep.base, first.overrides).controller).y();
     const auto E_of = [&](const SweepRun& run) {
       return Vector3(xs[run.grid_choice[static_cast<size_t>(ax)]], y_E,
                      zs[run.grid_choice[static_cast<size_t>(az)]]);

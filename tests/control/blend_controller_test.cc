@@ -212,30 +212,30 @@ void ExpectKey(const BlendParams& p, const std::string& key) {
 TEST(BlendController, BadParametersNameTheKey) {
   BlendParams p;
   p.weight = 1.5;
-  ExpectKey(p, "controller.blend.weight");
+  ExpectKey(p, "blend.weight");
   p = {};
   p.weight = std::nan("");
-  ExpectKey(p, "controller.blend.weight");
+  ExpectKey(p, "blend.weight");
   p = {};
   p.weight_rate = 0.0;
-  ExpectKey(p, "controller.blend.weight_rate");
+  ExpectKey(p, "blend.weight_rate");
   p = {};
   p.second = p.first;
-  ExpectKey(p, "controller.blend.second");
+  ExpectKey(p, "blend.second");
   p = {};
   p.second(3) = 1.0;  // roll + yaw: two rotations
-  ExpectKey(p, "controller.blend.second");
+  ExpectKey(p, "blend.second");
   p = {};
   p.first(5) = 1.0;  // roll + yaw: two rotations
-  ExpectKey(p, "controller.solution");
+  ExpectKey(p, "solution");
   p = {};
   p.policy = BlendPolicy::kBalance;
   p.bound_first = 0.0;
-  ExpectKey(p, "controller.blend.bound_first_deg");
+  ExpectKey(p, "blend.bound_first_deg");
   p = {};
   p.policy = BlendPolicy::kBalance;
   p.sway_gain = std::numeric_limits<double>::infinity();
-  ExpectKey(p, "controller.blend.sway_gain");
+  ExpectKey(p, "blend.sway_gain");
 }
 
 }  // namespace

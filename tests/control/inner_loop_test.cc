@@ -363,28 +363,28 @@ void ExpectKey(InnerLoop kind, const SlidingModeParams& sm, const SuperTwistingP
 TEST(InnerLoopLaw, BadGainsAndLayersNameTheKey) {
   SlidingModeParams sm;
   sm.boundary_layer(3) = 0.0;
-  ExpectKey(InnerLoop::kSlidingMode, sm, {}, "controller.sliding_mode.boundary_layer[3]");
+  ExpectKey(InnerLoop::kSlidingMode, sm, {}, "sliding_mode.boundary_layer[3]");
   sm = {};
   sm.gain(0) = -1.0;
-  ExpectKey(InnerLoop::kSlidingMode, sm, {}, "controller.sliding_mode.gain[0]");
+  ExpectKey(InnerLoop::kSlidingMode, sm, {}, "sliding_mode.gain[0]");
   sm = {};
   sm.gain(5) = std::nan("");
-  ExpectKey(InnerLoop::kSlidingMode, sm, {}, "controller.sliding_mode.gain[5]");
+  ExpectKey(InnerLoop::kSlidingMode, sm, {}, "sliding_mode.gain[5]");
   SuperTwistingParams st;
   st.alpha(2) = 0.0;
-  ExpectKey(InnerLoop::kSuperTwisting, {}, st, "controller.super_twisting.alpha[2]");
+  ExpectKey(InnerLoop::kSuperTwisting, {}, st, "super_twisting.alpha[2]");
   st = {};
   st.epsilon(5) = -0.1;
-  ExpectKey(InnerLoop::kSuperTwisting, {}, st, "controller.super_twisting.epsilon[5]");
+  ExpectKey(InnerLoop::kSuperTwisting, {}, st, "super_twisting.epsilon[5]");
   st = {};
   st.band(0) = 0.0;
-  ExpectKey(InnerLoop::kSuperTwisting, {}, st, "controller.super_twisting.band[0]");
+  ExpectKey(InnerLoop::kSuperTwisting, {}, st, "super_twisting.band[0]");
   st = {};
   st.alpha_rate(0) = -1.0;
-  ExpectKey(InnerLoop::kSuperTwisting, {}, st, "controller.super_twisting.alpha_rate[0]");
+  ExpectKey(InnerLoop::kSuperTwisting, {}, st, "super_twisting.alpha_rate[0]");
   st = {};
   st.alpha_min(3) = 2.0 * st.alpha(3);
-  ExpectKey(InnerLoop::kSuperTwisting, {}, st, "controller.super_twisting.alpha[3]");
+  ExpectKey(InnerLoop::kSuperTwisting, {}, st, "super_twisting.alpha[3]");
   // The other kind's parameters are not checked.
   EXPECT_NO_THROW(InnerLoopLaw(InnerLoop::kFeedbackLinearizing, Vector6::Constant(8.0),
                                testing::RsmActuated(), sm, st));
@@ -398,7 +398,7 @@ TEST(InnerLoopLaw, SamplingCheckRejectsALayerTooThinForTheStep) {
     CheckInnerLoopSampling(InnerLoop::kSlidingMode, sm, 0.1);
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "controller.sliding_mode.gain[0]");
+    EXPECT_EQ(e.key(), "sliding_mode.gain[0]");
     EXPECT_NE(e.message().find("1/dt"), std::string::npos) << e.message();
   }
   EXPECT_NO_THROW(CheckInnerLoopSampling(InnerLoop::kSuperTwisting, sm, 0.1));

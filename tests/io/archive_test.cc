@@ -8,11 +8,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <regex>
 #include <sstream>
 
 #include "handy/common/angles.h"
+#include "handy/io/controller_config.h"
 #include "handy/io/scenario.h"
 #include "handy/sim/metrics.h"
 
@@ -172,6 +174,82 @@ TEST(Archive, DegreesReadBackToTheSameRadians) {
   const SeabedScanParams q = Read<SeabedScanParams>(EmitYaml(FieldsToYaml(p)));
   EXPECT_EQ(q.heading, p.heading);
   EXPECT_EQ(FieldsToYaml(p)["heading_deg"].Scalar(), "33.3");
+}
+
+TEST(Archive, HandyInnerLoopBoundedAndBlendReadBackBitForBit) {
+  HandyConfig c;
+  c.solution.freed(kRoll) = 1.0;
+  HandyControllerParams& p = c.params;
+  p.inner_loop = InnerLoop::kSuperTwisting;
+  p.sliding_mode.gain << 0.1, 0.2, 0.3, 1.0 / 3.0, 0.5, 0.6;
+  p.super_twisting.alpha = Vector6::Constant(0.1 + 0.2);
+  p.super_twisting.alpha_min = Vector6::Constant(0.3);
+  p.super_twisting.lambda(4) = 1e-9;
+  p.bounded.angle = Rad(17.3);
+  p.bounded.correction_speed = 0.07;
+  p.bounded.barrier_rate = 3.5;
+  c.blend.policy = BlendMode::kBalance;
+  c.blend.params.second = DofMask::Zero();
+  c.blend.params.second(kPitch) = 1.0;
+  c.blend.params.integration = BlendIntegration::kIndependent;
+  c.blend.params.weight = 0.65;
+  c.blend.params.weight_rate = std::numeric_limits<double>::infinity();
+  c.blend.params.bound_second = Rad(4.4);
+  c.blend.params.sway_gain = -1.0 / 7.0;
+  const HandyConfig q = Read<HandyConfig>(EmitYaml(FieldsToYaml(c)));
+  EXPECT_EQ(EmitYaml(FieldsToYaml(q)), EmitYaml(FieldsToYaml(c)));
+  EXPECT_EQ(q.params.inner_loop, InnerLoop::kSuperTwisting);
+  EXPECT_EQ(q.params.sliding_mode.gain, p.sliding_mode.gain);
+  EXPECT_EQ(q.params.super_twisting.alpha, p.super_twisting.alpha);
+  EXPECT_EQ(q.params.super_twisting.lambda, p.super_twisting.lambda);
+  EXPECT_EQ(q.params.bounded.angle, p.bounded.angle);
+  EXPECT_EQ(q.params.bounded.correction_speed, 0.07);
+  EXPECT_EQ(q.params.bounded.barrier_rate, 3.5);
+  EXPECT_EQ(q.blend.policy, BlendMode::kBalance);
+  EXPECT_EQ(q.blend.params.second, c.blend.params.second);
+  EXPECT_EQ(q.blend.params.integration, BlendIntegration::kIndependent);
+  EXPECT_EQ(q.blend.params.weight, 0.65);
+  EXPECT_EQ(q.blend.params.weight_rate, c.blend.params.weight_rate);
+  EXPECT_EQ(q.blend.params.bound_second, c.blend.params.bound_second);
+  EXPECT_EQ(q.blend.params.sway_gain, c.blend.params.sway_gain);
+  // The keys as the files spell them.
+  const YAML::Node n = FieldsToYaml(c);
+  EXPECT_EQ(n["inner_loop"].Scalar(), "super_twisting");
+  EXPECT_EQ(n["bounded"]["angle_deg"].Scalar(), "17.3");
+  EXPECT_EQ(n["blend"]["policy"].Scalar(), "balance");
+  EXPECT_EQ(n["blend"]["bound_second_deg"].Scalar(), "4.4");
+}
+
+TEST(Archive, AnAbsentDegreesKeyKeepsItsDefaultExactly) {
+  // An angle default kept in radians is not converted to degrees and back (which may move it
+  // by an ulp) when the file does not give it.
+  HandyConfig c;
+  c.blend.params.bound_first = std::nextafter(Rad(10.0), 1.0);  // no degrees read back to it
+  c.params.bounded.angle = std::nextafter(Rad(3.0), 0.0);
+  const HandyConfig q = Read<HandyConfig>("{solution: roll}", c);
+  EXPECT_EQ(q.blend.params.bound_first, c.blend.params.bound_first);
+  EXPECT_EQ(q.params.bounded.angle, c.params.bounded.angle);
+  EXPECT_EQ(Read<HandyConfig>("{solution: roll}").blend.params.bound_second,
+            BlendParams{}.bound_second);
+}
+
+TEST(Archive, HandyExtrasRefuseBadValuesNamingTheKey) {
+  EXPECT_NE(ErrorOf<HandyConfig>("{solution: roll, inner_loop: pid}").find("f.yaml: inner_loop"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf<HandyConfig>("{solution: roll, sliding_mode: {boundary_layer: 0}}")
+                .find("sliding_mode.boundary_layer"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf<HandyConfig>("{solution: roll, bounded: {angle_deg: -1}}")
+                .find("bounded.angle_deg: expected a number >= 0 [deg]"),
+            std::string::npos);
+  EXPECT_NE(
+      ErrorOf<HandyConfig>("{solution: roll, blend: {policy: sometimes}}").find("blend.policy"),
+      std::string::npos);
+  EXPECT_NE(
+      ErrorOf<HandyConfig>("{solution: roll, blend: {weight_rate: 0}}").find("blend.weight_rate"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf<HandyConfig>("{solution: roll, blend: {gain: 1}}").find("unknown key"),
+            std::string::npos);
 }
 
 // ---- every key documented -----------------------------------------------------------------

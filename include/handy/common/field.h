@@ -106,9 +106,10 @@ constexpr NumberSpec NonNegative(std::string_view unit) { return {Sign::kNonNega
 constexpr NumberSpec NonPositive(std::string_view unit) { return {Sign::kNonPositive, unit}; }
 /// Any finite number.
 constexpr NumberSpec Finite(std::string_view unit) { return {Sign::kAny, unit}; }
-/// An angle kept in radians and written in degrees in the files (the key ends in _deg).
-constexpr NumberSpec Degrees() {
-  NumberSpec s{Sign::kAny, "deg"};
+/// An angle kept in radians and written in degrees in the files (the key ends in _deg); the
+/// sign applies to both.
+constexpr NumberSpec Degrees(Sign sign = Sign::kAny) {
+  NumberSpec s{sign, "deg"};
   s.degrees = true;
   return s;
 }

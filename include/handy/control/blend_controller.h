@@ -37,6 +37,7 @@
 #include <memory>
 
 #include "handy/actuation/allocator.h"
+#include "handy/common/field.h"
 #include "handy/control/controller.h"
 #include "handy/control/handy_controller.h"
 
@@ -44,6 +45,11 @@ namespace handy {
 
 enum class BlendPolicy { kConstant, kBalance };
 enum class BlendIntegration { kIndependent, kWeighted };
+/// The names of BlendIntegration in the files (`controller.blend.integration`).
+inline constexpr std::array<Choice<BlendIntegration>, 2> kBlendIntegrationNames = {{
+    {BlendIntegration::kWeighted, "weighted"},
+    {BlendIntegration::kIndependent, "independent"},
+}};
 
 struct BlendParams {
   /// The rotations the two solutions free (first: a = 1, second: a = 0).
@@ -64,10 +70,30 @@ struct BlendParams {
   double second_rate_gain = 18.24;             ///< k_3 [s/rad]
   double cross_gain = 1.941;                   ///< k_4 [-]
   double sway_gain = 85.74;                    ///< k_5 [s/m]
+
+  /// The fields of `controller.blend` (common/field.h) but `policy` (the io layer's
+  /// blend.policy also says off) and `first` (the scenario's controller.solution).
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("second", &second, kDofList);
+    a->Visit("weight", &weight, NonNegative("-"));
+    a->Visit("integration", &integration, kBlendIntegrationNames);
+    a->Visit("weight_rate", &weight_rate, Positive("1/s").AllowInfinite());
+    a->Visit("bound_first_deg", &bound_first, Degrees(Sign::kPositive));
+    a->Visit("bound_second_deg", &bound_second, Degrees(Sign::kPositive));
+    a->Visit("bias", &bias, Finite("-"));
+    a->Visit("turn_bias", &turn_bias, Finite("-"));
+    a->Visit("first_gain", &first_gain, Finite("-"));
+    a->Visit("second_gain", &second_gain, Finite("-"));
+    a->Visit("second_rate_gain", &second_rate_gain, Finite("s/rad"));
+    a->Visit("cross_gain", &cross_gain, Finite("-"));
+    a->Visit("sway_gain", &sway_gain, Finite("s/m"));
+  }
 };
 
-/// Throws ConfigError ("controller.blend.<key>", or "controller.solution" for the first
-/// solution) on out-of-range parameters.
+/// The fields of `p` (its Serialize), weight in [0, 1] and `second` one rotation; throws
+/// ConfigError ("blend.<key>") otherwise. What needs the first solution too is checked by
+/// BlendController ("solution", "blend.second").
 void ValidateBlendParams(const BlendParams& p);
 
 class BlendController final : public Controller {

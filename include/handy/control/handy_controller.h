@@ -49,6 +49,10 @@ struct HandyControllerParams {
     a->Visit("Kp", &Kp, Positive("1/s").OneForAll());
     a->Visit("Ki", &Ki, NonNegative("1/s^2").OneForAll());
     a->Visit("exact_H", &exact_H);
+    a->Visit("inner_loop", &inner_loop, kInnerLoopNames);
+    a->Visit("sliding_mode", &sliding_mode);
+    a->Visit("super_twisting", &super_twisting);
+    a->Visit("bounded", &bounded);
   }
 };
 

@@ -35,6 +35,7 @@
 #include <array>
 #include <string_view>
 
+#include "handy/common/field.h"
 #include "handy/common/types.h"
 #include "handy/kinematics/kinematics.h"
 #include "handy/model/vehicle_model.h"
@@ -44,9 +45,12 @@ namespace handy {
 /// Which law closes the velocity loop (`controller.inner_loop`).
 enum class InnerLoop { kFeedbackLinearizing, kSlidingMode, kSuperTwisting };
 
-/// The names the scenario files use, in enum order.
-inline constexpr std::array<std::string_view, 3> kInnerLoopNames = {
-    "feedback_linearizing", "sliding_mode", "super_twisting"};
+/// The names the scenario files use.
+inline constexpr std::array<Choice<InnerLoop>, 3> kInnerLoopNames = {{
+    {InnerLoop::kFeedbackLinearizing, "feedback_linearizing"},
+    {InnerLoop::kSlidingMode, "sliding_mode"},
+    {InnerLoop::kSuperTwisting, "super_twisting"},
+}};
 
 /// Yoerger and Slotine (1985) style sliding mode with a boundary layer (`controller.sliding_mode`).
 /// Units per DOF: translations in m, rotations in rad.
@@ -59,6 +63,13 @@ struct SlidingModeParams {
   /// Phi: the boundary layer [m/s | rad/s]; inside, the law is linear with slope k/Phi [1/s].
   /// Default: k/16, twice eq. (12)'s K = 8 inside the layer.
   Vector6 boundary_layer = (Vector6() << 0.1, 0.1, 0.1, 3.0, 0.1, 1.0).finished() / 16.0;
+
+  /// `controller.sliding_mode` (common/field.h); each value one number for all DOFs or six.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("gain", &gain, Positive("m/s^2 | rad/s^2").OneForAll());
+    a->Visit("boundary_layer", &boundary_layer, Positive("m/s | rad/s").OneForAll());
+  }
 };
 
 /// Adaptive super-twisting (`controller.super_twisting`). Units per DOF with L = m for
@@ -77,7 +88,26 @@ struct SuperTwistingParams {
   /// near Levant's (1993) ratio beta = 1.1 L for alpha = 1.5 sqrt(L).
   Vector6 epsilon = (Vector6() << 0.075, 0.075, 0.075, 0.75, 0.075, 0.5).finished();
   Vector6 lambda = Vector6::Zero();  ///< lambda [L/s^3] in beta
+
+  /// `controller.super_twisting` (common/field.h); alpha >= alpha_min is checked by
+  /// ValidateSuperTwisting.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    constexpr std::string_view kGain = "m^(1/2)/s^(3/2) | rad^(1/2)/s^(3/2)";
+    a->Visit("alpha", &alpha, Positive(kGain).OneForAll());
+    a->Visit("alpha_min", &alpha_min, Positive(kGain).OneForAll());
+    a->Visit("alpha_rate", &alpha_rate,
+             NonNegative("m^(1/2)/s^(5/2) | rad^(1/2)/s^(5/2)").OneForAll());
+    a->Visit("band", &band, Positive("m/s | rad/s").OneForAll());
+    a->Visit("epsilon", &epsilon, Positive(kGain).OneForAll());
+    a->Visit("lambda", &lambda, NonNegative("m/s^3 | rad/s^3").OneForAll());
+  }
 };
+
+/// The fields of `p` and alpha >= alpha_min in every DOF; throws ConfigError
+/// ("super_twisting.alpha[i]") otherwise. Checked whatever the inner loop, as a file's
+/// section is read whole.
+void ValidateSuperTwisting(const SuperTwistingParams& p);
 
 /// The states of the inner loop that evolve (super-twisting only; zero otherwise).
 struct InnerLoopState {
@@ -90,8 +120,9 @@ struct InnerLoopState {
 class InnerLoopLaw {
  public:
   InnerLoopLaw() = default;
-  /// K is eq. (12)'s gain; h_OB the actuated DOFs. Throws ConfigError ("controller.<key>")
-  /// on gains or layers that are not finite and > 0 (>= 0 for alpha_rate, lambda).
+  /// K is eq. (12)'s gain; h_OB the actuated DOFs. Throws ConfigError ("sliding_mode.gain[i]",
+  /// "super_twisting.<key>[i]") on gains or layers that are not finite and > 0 (>= 0 for
+  /// alpha_rate, lambda) in the law chosen.
   InnerLoopLaw(InnerLoop kind, const Vector6& K, const DofMask& h_OB,
                const SlidingModeParams& sliding_mode, const SuperTwistingParams& super_twisting);
 
@@ -116,7 +147,7 @@ class InnerLoopLaw {
   InnerLoopState state_;
 };
 
-/// Throws ConfigError ("controller.sliding_mode.gain[i]") when a sliding mode's slope inside
+/// Throws ConfigError ("sliding_mode.gain[i]") when a sliding mode's slope inside
 /// the boundary layer, k/Phi, exceeds 1/dt: the sampled law would then overshoot the layer
 /// and chatter instead of staying in it (the header's invariance condition).
 void CheckInnerLoopSampling(InnerLoop kind, const SlidingModeParams& sliding_mode, double dt);

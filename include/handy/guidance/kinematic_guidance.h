@@ -8,6 +8,7 @@
 // H T⁻¹ diag(h_E) nu~_E equals eqs. (19)-(20). Angle errors are wrapped with ssa.
 #pragma once
 
+#include "handy/common/field.h"
 #include "handy/common/types.h"
 #include "handy/kinematics/kinematics.h"
 #include "handy/trajectory/trajectory.h"
@@ -35,6 +36,14 @@ struct CompensationBound {
   double correction_speed = 0.0;  ///< [m/s] bound on |Kp e + Ki chi| (translation); 0: off
   double barrier_rate = 2.0;      ///< [1/s] gamma of the barrier
   bool active() const noexcept { return angle > 0.0 || correction_speed > 0.0; }
+
+  /// `controller.bounded` (common/field.h); angle_deg below 90 is checked by HandyController.
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("angle_deg", &angle, Degrees(Sign::kNonNegative));
+    a->Visit("correction_speed", &correction_speed, NonNegative("m/s"));
+    a->Visit("barrier_rate", &barrier_rate, Positive("1/s"));
+  }
 };
 
 struct GuidanceOutput {

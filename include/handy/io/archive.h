@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -248,7 +249,12 @@ void YamlReadArchive::Visit(std::string_view key_view, std::optional<T>* x,
     x->reset();
     return;
   }
-  T value = x->value_or(T{});
+  T value;  // explicitly zero: T{} leaves an Eigen vector uninitialised
+  if constexpr (std::is_arithmetic_v<T>) {
+    value = x->value_or(T(0));
+  } else {
+    value = x->has_value() ? **x : T::Zero();
+  }
   NumberSpec required = spec.Required();
   Visit(key, &value, required);
   *x = value;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "handy/common/field.h"
+#include "handy/control/blend_controller.h"
 #include "handy/control/handy_controller.h"
 #include "handy/control/los_controller.h"
 #include "handy/control/open_loop_controller.h"
@@ -31,15 +32,37 @@ struct SolutionChoice {
   DofMask freed = DofMask::Zero();  ///< the named solution (zero: none); unused when automatic
 };
 
-/// kind: handy, the paper's controller (eqs. 12, 14-15, 21).
+/// `controller.blend.policy`: off (one Handy controller) or the policy of a BlendController.
+enum class BlendMode { kOff, kConstant, kBalance };
+inline constexpr std::array<Choice<BlendMode>, 3> kBlendModeNames = {{
+    {BlendMode::kOff, "off"},
+    {BlendMode::kConstant, "constant"},
+    {BlendMode::kBalance, "balance"},
+}};
+
+/// `controller.blend` (docs/blending.md): the first solution (a = 1) is `solution`, the
+/// second (a = 0) `blend.second`.
+struct BlendConfig {
+  BlendMode policy = BlendMode::kOff;
+  BlendParams params;  ///< its `first` and `policy` are set by the builder
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("policy", &policy, kBlendModeNames);
+    params.Serialize(a);
+  }
+};
+
+/// kind: handy, the paper's controller (eqs. 12, 14-15, 21), or a blend of two of them.
 struct HandyConfig {
   SolutionChoice solution;
   /// Its freed_rotations are set by the builder from `solution`.
   HandyControllerParams params;
+  BlendConfig blend;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("solution", &solution, kRequired);
     params.Serialize(a);
+    a->Visit("blend", &blend);
   }
 };
 
@@ -72,6 +95,11 @@ inline std::string ControllerKind(const ControllerConfig& c) {
 /// What the run's solution is called: for kind handy the solution's name ("roll", "none";
 /// "auto" before the builder settles it), else "los-none", "los-ilos", "smc", "open_loop".
 std::string ControllerSolutionName(const ControllerConfig& config);
+
+/// [m] E as configured (the built controller's tracking_point() is the one a run uses; this is
+/// for callers that need it before building, e.g. the tracking-point design): zero for
+/// open_loop, which has none.
+Vector3 ConfiguredTrackingPoint(const ControllerConfig& config);
 
 // Fields of their own types (the archives of include/handy/io/archive.h call these).
 void ReadField(YamlReader& reader, const std::string& key, SolutionChoice* x, const RequiredSpec&);
