@@ -222,14 +222,16 @@ TEST(Archive, HandyInnerLoopBoundedAndBlendReadBackBitForBit) {
 
 TEST(Archive, AnAbsentDegreesKeyKeepsItsDefaultExactly) {
   // An angle default kept in radians is not converted to degrees and back (which may move it
-  // by an ulp) when the file does not give it.
+  // by an ulp) when its section is given without it.
   HandyConfig c;
-  c.blend.params.bound_first = std::nextafter(Rad(10.0), 1.0);  // no degrees read back to it
-  c.params.bounded.angle = std::nextafter(Rad(3.0), 0.0);
-  const HandyConfig q = Read<HandyConfig>("{solution: roll}", c);
+  c.blend.params.bound_first = std::nextafter(Rad(10.0), 1.0);
+  c.params.bounded.angle = std::nextafter(Rad(10.0), 1.0);
+  ASSERT_NE(Rad(Deg(c.blend.params.bound_first)), c.blend.params.bound_first);  // the case
+  const HandyConfig q = Read<HandyConfig>(
+      "{solution: roll, blend: {policy: balance}, bounded: {correction_speed: 0.1}}", c);
   EXPECT_EQ(q.blend.params.bound_first, c.blend.params.bound_first);
   EXPECT_EQ(q.params.bounded.angle, c.params.bounded.angle);
-  EXPECT_EQ(Read<HandyConfig>("{solution: roll}").blend.params.bound_second,
+  EXPECT_EQ(Read<HandyConfig>("{solution: roll, blend: {}}").blend.params.bound_second,
             BlendParams{}.bound_second);
 }
 
