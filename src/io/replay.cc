@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -167,6 +169,50 @@ ordered_json LimitJson(double limit) {
   return std::isfinite(limit) ? ordered_json(limit) : ordered_json(nullptr);
 }
 
+/// Values [i * m, i * m + m) of `v` as a JSON list, each rounded to T as the series are packed
+/// (NaN and infinities become null: JSON has neither).
+template <typename T, typename V>
+ordered_json SampleJson(const std::vector<V>& v, size_t m, size_t i) {
+  ordered_json out = ordered_json::array();
+  for (size_t k = 0; k < m; ++k) out.push_back(static_cast<double>(static_cast<T>(v[i * m + k])));
+  return out;
+}
+
+/// What the page's first frame needs before it unpacks the series (docs/viewer.md, "The data
+/// in the page"): the first sample, the box of E's finite positions and the largest finite
+/// |thrust| (as float32, the page's thrust type), so that the scene, its bounds and the thrust
+/// arrows' scale are those the whole series give.
+ordered_json FirstFrameJson(const ReplayRun& r, size_t k) {
+  ordered_json first;
+  first["t"] = r.t.front();
+  first["pose"] = SampleJson<double>(r.pose, 6, 0);
+  first["E"] = SampleJson<double>(r.E, 3, 0);
+  first["E_d"] = SampleJson<double>(r.E_d, 3, 0);
+  first["error"] = SampleJson<float>(r.error, 6, 0);
+  first["thrust"] = SampleJson<float>(r.thrust, k, 0);
+  first["saturated"] = SampleJson<uint8_t>(r.saturated, k, 0);
+  ordered_json lo = ordered_json::array(), hi = ordered_json::array();
+  for (size_t c = 0; c < 3; ++c) {
+    double a = std::numeric_limits<double>::infinity(), b = -a;
+    for (size_t i = c; i < r.E.size(); i += 3) {
+      if (!std::isfinite(r.E[i])) continue;
+      a = std::min(a, r.E[i]);
+      b = std::max(b, r.E[i]);
+    }
+    lo.push_back(a);  // null when no sample is finite
+    hi.push_back(b);
+  }
+  first["E_min"] = lo;
+  first["E_max"] = hi;
+  double peak = 0.0;
+  for (const double F : r.thrust) {
+    const double f = std::abs(static_cast<double>(static_cast<float>(F)));
+    if (std::isfinite(f)) peak = std::max(peak, f);
+  }
+  first["thrust_peak"] = peak;
+  return first;
+}
+
 ordered_json RunJson(const ReplayRun& r) {
   const VehicleParams& p = r.scenario.vehicle.params;
   ordered_json thrusters = ordered_json::array();
@@ -194,6 +240,7 @@ ordered_json RunJson(const ReplayRun& r) {
   j["current"] = {{"speed", r.scenario.environment.current.speed},
                   {"direction_deg", r.scenario.environment.current.direction_deg}};
   const size_t k = p.thrusters.size();
+  j["first"] = FirstFrameJson(r, k);
   j["series"] = {{"t", PackSeries<double>(r.t, 1)},
                  {"pose", PackSeries<double>(r.pose, 6)},
                  {"E", PackSeries<double>(r.E, 3)},

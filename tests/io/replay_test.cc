@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -174,6 +175,33 @@ TEST_F(ReplayOfRuns, RunFolderPosesAreTheCsvBitForBit) {
   for (size_t i = 0; i < thrust.size(); ++i) EXPECT_EQ(thrust[i], static_cast<float>(r.thrust[i]));
   EXPECT_EQ(jr["vehicle"]["thrusters"][0]["max"], 2.0);
   EXPECT_TRUE(jr["vehicle"]["thrusters"][1]["max"].is_null());  // infinite: no limit
+
+  // What the first frame needs, before the series are unpacked: the first sample as the series
+  // hold it, the box of E and the largest |thrust| over the whole run.
+  const auto& first = jr["first"];
+  EXPECT_EQ(first["t"].get<double>(), r.t[0]);
+  for (size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(first["pose"][k].get<double>(), r.pose[k]) << k;
+    EXPECT_EQ(first["error"][k].get<double>(), static_cast<float>(r.error[k])) << k;
+  }
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(first["E"][k].get<double>(), r.E[k]) << k;
+    EXPECT_EQ(first["E_d"][k].get<double>(), r.E_d[k]) << k;
+    double lo = r.E[k], hi = r.E[k];
+    for (size_t i = k; i < r.E.size(); i += 3) lo = std::min(lo, r.E[i]), hi = std::max(hi, r.E[i]);
+    EXPECT_EQ(first["E_min"][k].get<double>(), lo) << k;
+    EXPECT_EQ(first["E_max"][k].get<double>(), hi) << k;
+  }
+  // E moves north along the rail: the box is not the first sample's.
+  EXPECT_GT(first["E_max"][0].get<double>() - first["E_min"][0].get<double>(), 1.0);
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(first["thrust"][k].get<double>(), thrust[k]) << k;
+    EXPECT_EQ(first["saturated"][k].get<int>(), r.saturated[k]) << k;
+  }
+  float peak = 0.0f;
+  for (const float F : thrust) peak = std::max(peak, std::abs(F));
+  EXPECT_EQ(first["thrust_peak"].get<double>(), peak);
+  EXPECT_GT(peak, 2.0f);  // T1 sits at 2 N in the turn; another thruster pushes harder
 }
 
 TEST_F(ReplayOfRuns, SaturatedWhereAThrusterSitsAtItsLimit) {

@@ -161,6 +161,31 @@ test('paper study: the page loads from file:// with no console errors and no net
   assert.deepEqual(problems, []);
 });
 
+test('paper study: the first frame, drawn before the series are unpacked, is the first sample at the whole runs\' scale', async () => {
+  const { page, problems } = pages.paper;
+  const first = await page.evaluate(() => window.handyViewer.firstFrame);
+  const peaks = [];
+  for (const label of ['H_p', 'H_r', 'LOS', 'SMC', 'no-H']) {
+    const csv = readCsv(join(work, 'paper', label, 'timeseries.csv'));
+    assertPose(csv, 0, first.poses[label], `${label} in the first frame`);
+    // The largest |thrust| of the run, as the page holds it (float32).
+    let peak = 0;
+    for (const name of csv.names.filter((n) => n.startsWith('F_'))) {
+      for (const F of csv.col[name]) if (Number.isFinite(Math.fround(F))) peak = Math.max(peak, Math.abs(Math.fround(F)));
+    }
+    const metrics = JSON.parse(readFileSync(join(work, 'paper', label, 'metrics.json'), 'utf8'));
+    peaks.push({ label, peak, failed: metrics.status === 'failed' });
+  }
+  // The arrows' scale: the largest peak of the runs that set a scale (a failed run whose peak is
+  // more than 5 times the median peak diverged and does not: docs/viewer.md).
+  const median = [...peaks.map((p) => p.peak)].sort((a, b) => a - b)[2];
+  const scale = Math.max(...peaks.filter((p) => !(p.failed && p.peak > 5 * median)).map((p) => p.peak));
+  assert.ok(scale > 0);
+  assert.equal(first.forceMax, scale, `first frame: arrows scaled to ${first.forceMax} N, the runs give ${scale} N`);
+  assert.equal(await page.evaluate(() => window.handyViewer.forceMax()), scale);
+  assert.deepEqual(problems, []);
+});
+
 test('paper study: the drawn poses at t = 44.8 s equal timeseries.csv to 1e-9', async () => {
   const { page, problems } = pages.paper;
   await page.evaluate((t) => window.handyViewer.seek(t), T_TURN);

@@ -2,7 +2,7 @@
 // time plots, and runs the playback (docs/viewer.md). window.handyViewer is the page's API for
 // tests and scripts (seek, play, views, the drawn poses).
 import './ui.css';
-import { loadReplay, sampleAt } from './data.js';
+import { loadReplay, loadSeries, sampleAt } from './data.js';
 import { ReplayScene } from './scene.js';
 import { TimePlots } from './plots.js';
 
@@ -31,8 +31,15 @@ function fmt(v, digits) {
 }
 
 async function start() {
+  // Once the document is parsed (this script is its last element), not inside the parser's
+  // script step: run from there to the first frame, the WebGL set-up took about a second longer.
+  if (document.readyState === 'loading') {
+    await new Promise((resolve) => document.addEventListener('DOMContentLoaded', resolve, { once: true }));
+  }
   const t0 = performance.now();
+  performance.mark('handy:start');
   const data = await loadReplay();
+  performance.mark('handy:first-data');
   document.title = `handy replay: ${data.title}`;
   const app = document.getElementById('app');
   const view3d = el('div', { class: 'view3d' });
@@ -41,6 +48,7 @@ async function start() {
   app.append(el('div', { class: 'main' }, view3d, side), bar);
 
   const scene = new ReplayScene(view3d, data);
+  performance.mark('handy:scene');
   const state = { t: data.tStart, playing: false, speed: 1, last: 0 };
 
   // --- controls ---
@@ -121,7 +129,7 @@ async function start() {
   function stepSample(direction) {
     setPlaying(false);
     const r = scene.followed.run;
-    const i = Math.min(Math.max(sampleAt(r, state.t) + direction, 0), r.samples - 1);
+    const i = Math.min(Math.max(sampleAt(r, state.t) + direction, 0), r.t.length - 1);
     seek(r.t[i]);
   }
   function setView(name) {
@@ -168,19 +176,42 @@ async function start() {
     requestAnimationFrame(frame);
   }
 
+  // The first frame: every run at its first sample (data.js loadReplay). Then the whole series
+  // are unpacked, and the plots built, while it shows.
   showTime(data.tStart);
   setView('path');
+  performance.mark('handy:first-render');
+  // Two animation frames later the frame that holds the first render has been produced.
+  await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
   const firstDrawMs = performance.now();
-  await new Promise((resolve) => requestAnimationFrame(resolve));
+  performance.mark('handy:first-frame');
+  // What the first frame drew (the tests compare it with the whole series).
+  const firstFrame = {
+    poses: Object.fromEntries(scene.actors.map((a) => [a.run.label, scene.drawnPose(a)])),
+    forceMax: scene.forceMax,
+  };
+  await loadSeries(data);
+  performance.mark('handy:series');
+  scene.seriesLoaded();
+  showTime(state.t);
+  scene.render();
   plots = new TimePlots(plotBox, data, (t) => seek(t));
   data.runs.forEach((r, i) => plots.setVisible(i, boxes[i].checked));
   plots.setTime(state.t);
+  performance.mark('handy:ready');
 
   window.handyViewer = {
     ready: true,
-    /** [ms] from navigation start to the first frame, and for building the page's objects. */
+    /** [ms] from navigation start to the first frame on screen (every run at its first
+     *  sample), and from the script's start to it. */
     firstDrawMs,
     buildMs: firstDrawMs - t0,
+    /** [ms] from navigation start to everything (series, plots) in place. */
+    readyMs: performance.now(),
+    /** The first frame, drawn before the series were unpacked: each run's drawn pose, and the
+     *  force [N] that the thrust arrows draw 0.5 m long. */
+    firstFrame,
+    forceMax: () => scene.forceMax,
     runs: () => data.runs.map((r) => r.label),
     tEnd: (label) => (label === undefined ? data.tEnd : data.runs.find((r) => r.label === label).t_end),
     time: () => state.t,

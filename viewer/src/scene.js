@@ -17,8 +17,9 @@ const REFERENCE_COLOR = 0x000000;
 function hullMesh(vehicle, color) {
   const g = vehicle.geometry;
   let mesh;
+  // Opaque until its run has ended (RunActor.show): one shader program (SwiftShader compiles
+  // each in tens of milliseconds) for the hulls, the marks, the ducts and the seabed.
   const material = new THREE.MeshPhongMaterial({ color, shininess: 40 });
-  material.transparent = true;
   let length;
   let radius;
   if (g && g.shape === 'cylinder') {
@@ -111,7 +112,8 @@ class RunActor {
     const size = Math.max(0.015, 0.15 * hull.radius);
     this.E = new THREE.Mesh(new THREE.SphereGeometry(size, 16, 8), new THREE.MeshBasicMaterial({ color: run.color }));
     this.E_d = new THREE.Mesh(new THREE.OctahedronGeometry(1.6 * size), new THREE.MeshBasicMaterial({ color: 0x000000, wireframe: true }));
-    // E's trail: the whole path of E, drawn up to the current sample.
+    // E's trail: the whole path of E, drawn up to the current sample (one point, nothing drawn,
+    // until the series are unpacked: seriesLoaded).
     const trailMaterial = run.duplicate
       ? new THREE.LineDashedMaterial({ color: run.color, dashSize: 0.15, gapSize: 0.08 })
       : new THREE.LineBasicMaterial({ color: run.color });
@@ -119,6 +121,14 @@ class RunActor {
     if (run.duplicate) this.trail.computeLineDistances();
     this.trail.frustumCulled = false;
     this.root.add(this.E, this.E_d, this.trail);
+    this.index = -1;
+  }
+
+  /** The run's whole series are in: the trail becomes E's whole path. */
+  seriesLoaded() {
+    this.trail.geometry.dispose();
+    this.trail.geometry = lineGeometry(this.run.E, this.origin);
+    if (this.run.duplicate) this.trail.computeLineDistances();
     this.index = -1;
   }
 
@@ -146,16 +156,27 @@ class RunActor {
     });
     // A run that has stopped (it ended earlier than the others) fades.
     const ended = i === r.samples - 1 && r.status === 'failed';
-    this.hull.material.opacity = ended ? 0.35 : 1.0;
+    const material = this.hull.material;
+    if (material.transparent !== ended) {
+      material.transparent = ended;
+      material.opacity = ended ? 0.35 : 1.0;
+      material.needsUpdate = true;
+    }
   }
 }
 
 export class ReplayScene {
   constructor(container, data) {
     this.data = data;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true });
-    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
-    container.appendChild(this.renderer.domElement);
+    // The canvas gets its size before its WebGL context: resizing a context's drawing buffer
+    // (multisampled) afterwards costs SwiftShader a tenth of a second.
+    const canvas = document.createElement('canvas');
+    const pixelRatio = window.devicePixelRatio || 1;
+    canvas.width = Math.floor(Math.max(1, container.clientWidth) * pixelRatio);
+    canvas.height = Math.floor(Math.max(1, container.clientHeight) * pixelRatio);
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    this.renderer.setPixelRatio(pixelRatio);
+    container.appendChild(canvas);
     this.container = container;
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xd6e4ec);
@@ -172,20 +193,17 @@ export class ReplayScene {
     this.scene.add(sun);
 
     // Bounds of everything drawn (NED), and the origin every position is taken from, so that
-    // float32 vertex positions stay small.
+    // float32 vertex positions stay small: the reference paths and the box of E of each run
+    // (data.js: from the page data, before the series are unpacked).
     const lo = [Infinity, Infinity, 0];
     const hi = [-Infinity, -Infinity, 0];
+    const grow = (c, v) => { if (Number.isFinite(v)) { lo[c] = Math.min(lo[c], v); hi[c] = Math.max(hi[c], v); } };
     const finished = data.runs.filter((r) => r.status !== 'failed');
     for (const run of data.runs) {
+      const ref = run.reference;
+      for (let i = 0; i < ref.length; i += 3) for (let c = 0; c < 3; c++) grow(c, ref[i + c]);
       // A diverging run's E does not stretch the scene.
-      for (const xyz of finished.includes(run) || !finished.length ? [run.reference, run.E] : [run.reference]) {
-        for (let i = 0; i < xyz.length; i += 3) {
-          for (let c = 0; c < 3; c++) {
-            const v = xyz[i + c];
-            if (Number.isFinite(v)) { lo[c] = Math.min(lo[c], v); hi[c] = Math.max(hi[c], v); }
-          }
-        }
-      }
+      if (finished.includes(run) || !finished.length) for (let c = 0; c < 3; c++) { grow(c, run.E_min[c]); grow(c, run.E_max[c]); }
     }
     this.origin = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0];
     this.bounds = { lo, hi };
@@ -196,7 +214,7 @@ export class ReplayScene {
 
     this.addEnvironment();
     // Thrust arrows: the largest force of the runs that set the scale is 0.5 m long.
-    const peakForce = (run) => run.thrust.reduce((m, F) => (Number.isFinite(F) ? Math.max(m, Math.abs(F)) : m), 0);
+    const peakForce = (run) => run.thrustPeak;
     const fMax = Math.max(0, ...scaleSetters(data.runs, peakForce).map(peakForce));
     this.forceScale = fMax > 0 ? 0.5 / fMax : 0;
     this.forceMax = fMax;
@@ -232,8 +250,11 @@ export class ReplayScene {
     grid.rotation.x = Math.PI / 2; // its x-z plane onto NED's x-y plane
     grid.position.set(0, 0, this.seabedDepth - 0.001);
     grid.name = 'seabed grid';
+    // The seabed faces up (NED -z; seen from above only): the hulls' kind of material, without
+    // highlights, so that no other shader program is needed.
     const bed = new THREE.Mesh(new THREE.PlaneGeometry(side, side),
-      new THREE.MeshLambertMaterial({ color: 0xc8b991, side: THREE.DoubleSide }));
+      new THREE.MeshPhongMaterial({ color: 0xc8b991, specular: 0x000000, shininess: 1 }));
+    bed.rotation.x = Math.PI;
     bed.position.set(0, 0, this.seabedDepth);
     this.ned.add(grid, bed);
     // The reference path of E_d, once per distinct trajectory of the runs.
@@ -291,6 +312,12 @@ export class ReplayScene {
     for (const a of this.actors) a.show(sampleAt(a.run, t));
     this.ned.updateMatrixWorld(true);
     this.track(before, psiBefore);
+    this.dirty = true;
+  }
+
+  /** The runs' whole series are in (data.js loadSeries): the trails (show a time next). */
+  seriesLoaded() {
+    for (const a of this.actors) a.seriesLoaded();
     this.dirty = true;
   }
 
