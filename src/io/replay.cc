@@ -237,6 +237,24 @@ ordered_json RunJson(const ReplayRun& r) {
   j["duration"] = r.duration;
   j["t_end"] = r.t.back();
   j["vehicle"] = {{"name", p.name}, {"thrusters", thrusters}};
+  if (const auto& g = r.scenario.vehicle.geometry) {
+    // The keys of the vehicle file's geometry: (viewer/src/scene.js draws them).
+    ordered_json gj = {{"shape", ShapeName(g->shape)}};
+    switch (g->shape) {
+      case HullGeometry::Shape::kCylinder:
+        gj["length"] = g->length;
+        gj["radius"] = g->radius;
+        break;
+      case HullGeometry::Shape::kBox:
+        gj["size"] = Vec3Json(g->size);
+        break;
+      case HullGeometry::Shape::kEllipsoid:
+        gj["semi_axes"] = Vec3Json(g->semi_axes);
+        break;
+    }
+    gj["center"] = Vec3Json(g->center);
+    j["vehicle"]["geometry"] = gj;
+  }
   j["current"] = {{"speed", r.scenario.environment.current.speed},
                   {"direction_deg", r.scenario.environment.current.direction_deg}};
   const size_t k = p.thrusters.size();

@@ -15,8 +15,36 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Rigid-body inertia about the CG, exactly one of the forms of docs/configuration.md.
-Matrix3 ReadInertia(YamlReader& r, double m) {
+/// The dimensions of a solid of `shape` (cylinder: length, radius; box: size; ellipsoid:
+/// semi_axes), read from `r` (an `inertia:` or a `geometry:` map).
+HullGeometry ReadSolid(YamlReader& r, const std::string& shape) {
+  HullGeometry g;
+  if (shape == "cylinder") {
+    g.shape = HullGeometry::Shape::kCylinder;
+    g.length = r.Number("length", {Sign::kPositive, "m"});
+    g.radius = r.Number("radius", {Sign::kPositive, "m"});
+  } else if (shape == "box") {
+    g.shape = HullGeometry::Shape::kBox;
+    g.size = r.Vec3("size", {Sign::kPositive, "m"});
+  } else {
+    g.shape = HullGeometry::Shape::kEllipsoid;
+    g.semi_axes = r.Vec3("semi_axes", {Sign::kPositive, "m"});
+  }
+  return g;
+}
+
+/// The optional `geometry:` section (drawing only).
+HullGeometry ReadGeometry(YamlReader& r) {
+  const std::string shape = r.Choice("shape", "", {"cylinder", "box", "ellipsoid"});
+  HullGeometry g = ReadSolid(r, shape);
+  g.center = r.Vec3("center", Vector3::Zero(), {Sign::kAny, "m"});
+  r.Done();
+  return g;
+}
+
+/// Rigid-body inertia about the CG, exactly one of the forms of docs/configuration.md; the
+/// solid of the `shape` form in `*solid`.
+Matrix3 ReadInertia(YamlReader& r, double m, std::optional<HullGeometry>* solid) {
   const bool has_shape = r.Has("shape"), has_diag = r.Has("diagonal"), has_matrix = r.Has("matrix");
   if (int(has_shape) + int(has_diag) + int(has_matrix) != 1) {
     std::string given;
@@ -42,21 +70,22 @@ Matrix3 ReadInertia(YamlReader& r, double m) {
     }
   } else {
     const std::string shape = r.Choice("shape", "", {"cylinder", "box", "ellipsoid"});
-    if (shape == "cylinder") {
+    const HullGeometry g = ReadSolid(r, shape);
+    *solid = g;
+    if (g.shape == HullGeometry::Shape::kCylinder) {
       // Solid cylinder along x (docs/conventions.md section 3).
-      const double L = r.Number("length", {Sign::kPositive, "m"});
-      const double rad = r.Number("radius", {Sign::kPositive, "m"});
+      const double L = g.length, rad = g.radius;
       I = Vector3(m * rad * rad / 2.0, m * (3 * rad * rad + L * L) / 12.0,
                   m * (3 * rad * rad + L * L) / 12.0)
               .asDiagonal();
-    } else if (shape == "box") {
-      const Vector3 s = r.Vec3("size", {Sign::kPositive, "m"});
+    } else if (g.shape == HullGeometry::Shape::kBox) {
+      const Vector3& s = g.size;
       I = Vector3(m * (s.y() * s.y() + s.z() * s.z()) / 12.0,
                   m * (s.x() * s.x() + s.z() * s.z()) / 12.0,
                   m * (s.x() * s.x() + s.y() * s.y()) / 12.0)
               .asDiagonal();
     } else {
-      const Vector3 a = r.Vec3("semi_axes", {Sign::kPositive, "m"});
+      const Vector3& a = g.semi_axes;
       I = Vector3(m * (a.y() * a.y() + a.z() * a.z()) / 5.0,
                   m * (a.x() * a.x() + a.z() * a.z()) / 5.0,
                   m * (a.x() * a.x() + a.y() * a.y()) / 5.0)
@@ -123,6 +152,18 @@ std::string FileKey(std::string key) {
 
 }  // namespace
 
+const char* ShapeName(HullGeometry::Shape shape) {
+  switch (shape) {
+    case HullGeometry::Shape::kCylinder:
+      return "cylinder";
+    case HullGeometry::Shape::kBox:
+      return "box";
+    case HullGeometry::Shape::kEllipsoid:
+      return "ellipsoid";
+  }
+  return "cylinder";
+}
+
 VehicleSpec ParseVehicle(YamlReader& r) {
   VehicleSpec spec;
   VehicleParams& p = spec.params;
@@ -131,9 +172,10 @@ VehicleSpec ParseVehicle(YamlReader& r) {
   p.mass = r.Number("mass", {Sign::kPositive, "kg"});
   p.r_G = r.Vec3("center_of_gravity", Vector3::Zero(), {Sign::kAny, "m"});
   p.r_B = r.Vec3("center_of_buoyancy", Vector3::Zero(), {Sign::kAny, "m"});
+  std::optional<HullGeometry> inertia_solid;
   {
     YamlReader inertia = r.Map("inertia");
-    p.inertia_G = ReadInertia(inertia, p.mass);
+    p.inertia_G = ReadInertia(inertia, p.mass, &inertia_solid);
   }
   // Added mass is usually <= 0 (Fossen's sign); other values are accepted when M stays
   // positive definite, which ValidateVehicleParams checks.
@@ -161,6 +203,12 @@ VehicleSpec ParseVehicle(YamlReader& r) {
     p.buoyancy = r.Number("buoyancy", {Sign::kNonNegative, "N"});
   }
   p.munk_moment = r.Bool("munk_moment", true);
+  if (auto geometry = r.OptionalMap("geometry")) {
+    spec.geometry = ReadGeometry(*geometry);
+  } else if (inertia_solid) {
+    spec.geometry = inertia_solid;
+    spec.geometry->center = p.r_B;
+  }
   for (YamlReader& t : r.MapList("thrusters", 1, kMaxThrusters))
     p.thrusters.push_back(ReadThruster(t));
   r.Done();
@@ -199,6 +247,25 @@ YAML::Node VehicleToYaml(const VehicleSpec& v) {
   n["weight"] = YamlNumber(p.weight);
   n["buoyancy"] = YamlNumber(p.buoyancy);
   n["munk_moment"] = p.munk_moment;
+  if (v.geometry) {
+    const HullGeometry& g = *v.geometry;
+    YAML::Node gn(YAML::NodeType::Map);
+    gn["shape"] = ShapeName(g.shape);
+    switch (g.shape) {
+      case HullGeometry::Shape::kCylinder:
+        gn["length"] = YamlNumber(g.length);
+        gn["radius"] = YamlNumber(g.radius);
+        break;
+      case HullGeometry::Shape::kBox:
+        gn["size"] = YamlList(g.size);
+        break;
+      case HullGeometry::Shape::kEllipsoid:
+        gn["semi_axes"] = YamlList(g.semi_axes);
+        break;
+    }
+    gn["center"] = YamlList(g.center);
+    n["geometry"] = gn;
+  }
   YAML::Node thrusters(YAML::NodeType::Sequence);
   for (const Thruster& t : p.thrusters) {
     YAML::Node tn(YAML::NodeType::Map);

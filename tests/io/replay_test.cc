@@ -175,6 +175,12 @@ TEST_F(ReplayOfRuns, RunFolderPosesAreTheCsvBitForBit) {
   for (size_t i = 0; i < thrust.size(); ++i) EXPECT_EQ(thrust[i], static_cast<float>(r.thrust[i]));
   EXPECT_EQ(jr["vehicle"]["thrusters"][0]["max"], 2.0);
   EXPECT_TRUE(jr["vehicle"]["thrusters"][1]["max"].is_null());  // infinite: no limit
+  // RSM's hull, from its inertia's cylinder, kept in the run folder's scenario.yaml.
+  const auto& g = jr["vehicle"]["geometry"];
+  EXPECT_EQ(g["shape"], "cylinder");
+  EXPECT_EQ(g["length"], 0.6);
+  EXPECT_EQ(g["radius"], 0.1);
+  EXPECT_EQ(g["center"], nlohmann::json::array({0.0, 0.0, 0.0}));
 
   // What the first frame needs, before the series are unpacked: the first sample as the series
   // hold it, the box of E and the largest |thrust| over the whole run.

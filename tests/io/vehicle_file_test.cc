@@ -113,6 +113,57 @@ TEST(VehicleFile, InertiaFormsGiveTheirFormulas) {
             Vector3(0, 0, 1));
 }
 
+void ExpectSameGeometry(const HullGeometry& a, const HullGeometry& b) {
+  EXPECT_EQ(a.shape, b.shape);
+  EXPECT_EQ(a.length, b.length);
+  EXPECT_EQ(a.radius, b.radius);
+  EXPECT_EQ(a.size, b.size);
+  EXPECT_EQ(a.semi_axes, b.semi_axes);
+  EXPECT_EQ(a.center, b.center);
+}
+
+// The hull drawn by `handy view`: the file's geometry:, else the inertia's solid centred on the
+// centre of buoyancy, else none; it never changes the dynamics, and it is written back (so the
+// run folder's resolved scenario keeps it).
+TEST(VehicleFile, HullGeometryFromTheFileOrTheInertiaShape) {
+  TempDir dir;
+  const VehicleSpec rsm = LoadVehicleFile(kRsm);
+  ASSERT_TRUE(rsm.geometry.has_value());
+  EXPECT_EQ(rsm.geometry->shape, HullGeometry::Shape::kCylinder);
+  EXPECT_EQ(rsm.geometry->length, 0.6);
+  EXPECT_EQ(rsm.geometry->radius, 0.1);
+  EXPECT_EQ(rsm.geometry->center, rsm.params.r_B);
+
+  YAML::Node moved = YAML::LoadFile(kRsm);
+  moved["center_of_buoyancy"] = YAML::Load("[0.01, 0, -0.02]");
+  const VehicleSpec shifted = LoadVehicleFile(WriteFile(dir.path() / "cb.yaml", EmitYaml(moved)));
+  EXPECT_EQ(shifted.geometry->center, Vector3(0.01, 0, -0.02));
+
+  const VehicleSpec box = LoadVehicleFile(
+      RsmWith(dir, "geometry", "{shape: box, size: [0.5, 0.3, 0.2], center: [0.05, 0, -0.02]}"));
+  ASSERT_TRUE(box.geometry.has_value());
+  EXPECT_EQ(box.geometry->shape, HullGeometry::Shape::kBox);
+  EXPECT_EQ(box.geometry->size, Vector3(0.5, 0.3, 0.2));
+  EXPECT_EQ(box.geometry->center, Vector3(0.05, 0, -0.02));
+  ExpectSameParams(box.params, rsm.params, true);  // drawing only: the model is RSM's
+
+  const VehicleSpec ell =
+      LoadVehicleFile(RsmWith(dir, "geometry", "{shape: ellipsoid, semi_axes: [0.3, 0.1, 0.1]}"));
+  EXPECT_EQ(ell.geometry->shape, HullGeometry::Shape::kEllipsoid);
+  EXPECT_EQ(ell.geometry->semi_axes, Vector3(0.3, 0.1, 0.1));
+  EXPECT_EQ(ell.geometry->center, Vector3::Zero());
+
+  EXPECT_FALSE(
+      LoadVehicleFile(RsmWith(dir, "inertia", "{diagonal: [0.1, 0.6, 0.7]}")).geometry.has_value());
+
+  for (const VehicleSpec* v : {&rsm, &box, &ell}) {
+    const std::string file = WriteFile(dir.path() / "back.yaml", EmitYaml(VehicleToYaml(*v)));
+    const VehicleSpec back = LoadVehicleFile(file);
+    ASSERT_TRUE(back.geometry.has_value());
+    ExpectSameGeometry(*back.geometry, *v->geometry);
+  }
+}
+
 struct BadCase {
   const char* what;
   const char* key;  // key to replace (YAML value) or remove (empty value)
@@ -142,7 +193,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown key", "colour", "red",
                 "colour: unknown key (valid keys at the top level: name, source, mass, "
                 "center_of_gravity, center_of_buoyancy, inertia, added_mass, damping, gravity, "
-                "water_density, weight, buoyancy, munk_moment, thrusters)"},
+                "water_density, weight, buoyancy, munk_moment, geometry, thrusters)"},
         BadCase{"wrong type", "mass", "heavy", "mass: expected a number > 0 [kg], got heavy"},
         BadCase{"negative mass", "mass", "-18.7", "mass: expected a number > 0 [kg], got -18.7"},
         BadCase{"negative inertia", "inertia", "{diagonal: [0.1, -0.6, 0.6]}",
@@ -175,6 +226,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"min above max", "thrusters[0]",
                 "{name: T1, position: [-0.3, -0.2, 0], direction: [1, 0, 0], min: 30, max: 20}",
                 "thrusters[0].min: expected min <= max, got min = 30 N, max = 20 N"},
+        BadCase{"unknown hull shape", "geometry", "{shape: sphere, radius: 0.1}",
+                "geometry.shape: expected one of cylinder | box | ellipsoid, got sphere"},
+        BadCase{"hull without its size", "geometry", "{shape: cylinder, length: 0.6}",
+                "geometry.radius: missing required key"},
+        BadCase{"negative hull size", "geometry", "{shape: box, size: [0.5, -0.3, 0.2]}",
+                "geometry.size[1]: expected a number > 0 [m], got -0.3"},
+        BadCase{"unknown hull key", "geometry",
+                "{shape: cylinder, length: 0.6, radius: 0.1, "
+                "colour: red}",
+                "geometry.colour: unknown key (valid keys under geometry: shape, length, radius, "
+                "center)"},
         BadCase{"no thrusters", "thrusters", "[]",
                 "thrusters: expected a list of 1 to 16 maps, got a list of 0 items"}));
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "handy/io/yaml_reader.h"
@@ -10,9 +11,27 @@
 
 namespace handy::io {
 
+/// The hull's outer shape, for drawing only (`handy view`): the dynamics never read it.
+/// From the vehicle file's `geometry:` section, else from the shape of its `inertia:`.
+struct HullGeometry {
+  enum class Shape { kCylinder, kBox, kEllipsoid };
+  Shape shape = Shape::kCylinder;
+  double length = 0.0;                  ///< [m] cylinder: along body x
+  double radius = 0.0;                  ///< [m] cylinder
+  Vector3 size = Vector3::Zero();       ///< [m] box: lx, ly, lz
+  Vector3 semi_axes = Vector3::Zero();  ///< [m] ellipsoid: a, b, c
+  Vector3 center = Vector3::Zero();     ///< [m] the shape's centre in the body frame
+};
+
+/// The name of a shape in vehicle files: "cylinder", "box" or "ellipsoid".
+const char* ShapeName(HullGeometry::Shape shape);
+
 /// A vehicle as read from a file or an inline map.
 struct VehicleSpec {
   VehicleParams params;
+  /// `geometry:` of the file; when absent, the solid of `inertia: {shape: ...}` centred on the
+  /// centre of buoyancy (the centroid of the displaced hull); none for the other inertia forms.
+  std::optional<HullGeometry> geometry;
   std::string source;  ///< the file's "source:" text (where the numbers come from)
   std::string file;    ///< path the vehicle was loaded from; empty for an inline map
 };
@@ -26,7 +45,8 @@ VehicleSpec ParseVehicle(YamlReader& reader);
 VehicleSpec LoadVehicleFile(const std::string& path);
 
 /// The vehicle as a map with every key explicit (inertia as a matrix about the CG, weight
-/// and buoyancy in newtons, thruster limits), in the shortest text that reads back to the
+/// and buoyancy in newtons, thruster limits, the hull geometry when there is one, also when
+/// it came from the inertia's shape), in the shortest text that reads back to the
 /// same doubles: ParseVehicle of it gives the same VehicleParams bit for bit.
 YAML::Node VehicleToYaml(const VehicleSpec& vehicle);
 
