@@ -183,6 +183,10 @@ test('paper study: the first frame, drawn before the series are unpacked, is the
   assert.ok(scale > 0);
   assert.equal(first.forceMax, scale, `first frame: arrows scaled to ${first.forceMax} N, the runs give ${scale} N`);
   assert.equal(await page.evaluate(() => window.handyViewer.forceMax()), scale);
+  // Until the series were in, the time controls waited and the bar said so; now they work.
+  assert.equal(first.waiting, true);
+  assert.deepEqual(await page.evaluate(() => [document.querySelector('.loading'), document.querySelector('.play').disabled,
+    document.querySelector('.slider').disabled]), [null, false, false]);
   assert.deepEqual(problems, []);
 });
 

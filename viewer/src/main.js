@@ -60,6 +60,9 @@ async function start() {
   speed.value = '1';
   const slider = el('input', { type: 'range', min: String(data.tStart), max: String(data.tEnd), step: 'any', value: String(data.tStart), class: 'slider' });
   const clock = el('span', { class: 'clock' });
+  // In the bar from the first frame on (no layout shift): shown while the series are unpacked.
+  const loading = el('span', { class: 'loading' },
+    `unpacking ${data.runs.reduce((n, r) => n + r.samples, 0)} samples\u2026`);
   const views = el('span', { class: 'views' });
   const viewButtons = {};
   for (const [name, text] of VIEWS) {
@@ -69,8 +72,11 @@ async function start() {
   const followBox = el('input', { type: 'checkbox', id: 'follow' });
   const followRun = el('select', { title: 'the run the views and the readout follow' });
   data.runs.forEach((r, i) => followRun.append(el('option', { value: String(i) }, r.label)));
-  bar.append(play, back, fwd, speed, slider, clock, views,
+  bar.append(play, back, fwd, speed, slider, clock, loading, views,
     el('label', { for: 'follow' }, followBox, ' follow'), followRun);
+  // Time moves once the series are in: until then these wait (and `loading` says why).
+  const timeControls = [play, back, fwd, slider];
+  for (const c of timeControls) c.disabled = true;
 
   // --- legend and readout ---
   const legend = el('div', { class: 'legend' });
@@ -158,6 +164,7 @@ async function start() {
   followRun.addEventListener('change', () => follow(Number(followRun.value)));
   window.addEventListener('keydown', (e) => {
     if (e.target instanceof HTMLInputElement && e.target.type !== 'range') return;
+    if (!data.complete) return; // the series are being unpacked
     if (e.key === ' ') { setPlaying(!state.playing); e.preventDefault(); }
     if (e.key === 'ArrowLeft') { stepSample(-1); e.preventDefault(); }
     if (e.key === 'ArrowRight') { stepSample(+1); e.preventDefault(); }
@@ -189,8 +196,11 @@ async function start() {
   const firstFrame = {
     poses: Object.fromEntries(scene.actors.map((a) => [a.run.label, scene.drawnPose(a)])),
     forceMax: scene.forceMax,
+    waiting: timeControls.every((c) => c.disabled) && loading.isConnected,
   };
   await loadSeries(data);
+  loading.remove();
+  for (const c of timeControls) c.disabled = false;
   performance.mark('handy:series');
   scene.seriesLoaded();
   showTime(state.t);
@@ -208,8 +218,8 @@ async function start() {
     buildMs: firstDrawMs - t0,
     /** [ms] from navigation start to everything (series, plots) in place. */
     readyMs: performance.now(),
-    /** The first frame, drawn before the series were unpacked: each run's drawn pose, and the
-     *  force [N] that the thrust arrows draw 0.5 m long. */
+    /** The first frame, drawn before the series were unpacked: each run's drawn pose, the
+     *  force [N] that the thrust arrows draw 0.5 m long, and whether the time controls waited. */
     firstFrame,
     forceMax: () => scene.forceMax,
     runs: () => data.runs.map((r) => r.label),
