@@ -47,8 +47,6 @@ async function start() {
   const bar = el('div', { class: 'bar' });
   app.append(el('div', { class: 'main' }, view3d, side), bar);
 
-  const scene = new ReplayScene(view3d, data);
-  performance.mark('handy:scene');
   const state = { t: data.tStart, playing: false, speed: 1, last: 0 };
 
   // --- controls ---
@@ -77,6 +75,10 @@ async function start() {
   // Time moves once the series are in: until then these wait (and `loading` says why).
   const timeControls = [play, back, fwd, slider];
   for (const c of timeControls) c.disabled = true;
+
+  // The scene once the bar is full: its canvas gets the size it keeps (scene.js).
+  const scene = new ReplayScene(view3d, data);
+  performance.mark('handy:scene');
 
   // --- legend and readout ---
   const legend = el('div', { class: 'legend' });

@@ -168,16 +168,18 @@ class RunActor {
 export class ReplayScene {
   constructor(container, data) {
     this.data = data;
-    // The canvas gets its size before its WebGL context: resizing a context's drawing buffer
-    // (multisampled) afterwards costs SwiftShader a tenth of a second.
+    // The canvas gets its size before its WebGL context, and keeps it until the page's size
+    // changes (resize): each new size of a context's drawing buffer (multisampled) costs
+    // SwiftShader a tenth of a second or more. The renderer works in device pixels (its pixel
+    // ratio stays 1: three.js's setPixelRatio would set the size again).
+    this.pixelRatio = window.devicePixelRatio || 1;
     const canvas = document.createElement('canvas');
-    const pixelRatio = window.devicePixelRatio || 1;
-    canvas.width = Math.floor(Math.max(1, container.clientWidth) * pixelRatio);
-    canvas.height = Math.floor(Math.max(1, container.clientHeight) * pixelRatio);
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
-    this.renderer.setPixelRatio(pixelRatio);
-    container.appendChild(canvas);
     this.container = container;
+    [canvas.width, canvas.height] = this.deviceSize();
+    canvas.style.width = `${Math.max(1, container.clientWidth)}px`;
+    canvas.style.height = `${Math.max(1, container.clientHeight)}px`;
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    container.appendChild(canvas);
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xd6e4ec);
     this.scene.fog = new THREE.Fog(0xd6e4ec, 25, 90); // water: far things fade
@@ -295,10 +297,20 @@ export class ReplayScene {
     this.ned.add(group);
   }
 
+  /** The canvas size [device pixels] that fills the container. */
+  deviceSize() {
+    return [Math.floor(Math.max(1, this.container.clientWidth) * this.pixelRatio),
+      Math.floor(Math.max(1, this.container.clientHeight) * this.pixelRatio)];
+  }
+
   resize() {
     const w = Math.max(1, this.container.clientWidth);
     const h = Math.max(1, this.container.clientHeight);
-    this.renderer.setSize(w, h, true);
+    const [W, H] = this.deviceSize();
+    const canvas = this.renderer.domElement;
+    if (canvas.width !== W || canvas.height !== H) this.renderer.setSize(W, H, false);
+    canvas.style.width = `${w}px`;
+    canvas.style.height = `${h}px`;
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     this.dirty = true;
