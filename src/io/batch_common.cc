@@ -1,12 +1,49 @@
 #include "batch_common.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
 
 namespace handy::io::detail {
 
 namespace fs = std::filesystem;
+
+std::optional<size_t> OverrideOf(const std::vector<std::string>& overrides,
+                                 const std::string& error_key) {
+  for (size_t k = overrides.size(); k-- > 0;) {  // the last one applied wins
+    if (KeyUnder(error_key, OverrideKey(overrides[k]))) return k;
+  }
+  return std::nullopt;
+}
+
+size_t ForEachIndex(size_t count, int jobs, const std::function<void(size_t)>& work) {
+  if (count == 0) return 0;
+  // Each worker takes the next index until none is left, so a slow run does not hold back
+  // the others and every index runs exactly once whatever the number of threads.
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t i = next++; i < count; i = next++) work(i);
+  };
+  const size_t wanted = std::clamp<size_t>(static_cast<size_t>(std::max(jobs, 1)), 1, count);
+  std::vector<std::thread> threads;
+  threads.reserve(wanted - 1);
+  for (size_t j = 1; j < wanted; ++j) {
+    try {
+      threads.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // no more threads (a resource limit): the ones running share the work
+    }
+  }
+  worker();
+  for (std::thread& t : threads) t.join();
+  return threads.size() + 1;
+}
 
 std::string FlowText(const YAML::Node& value) {
   YAML::Emitter out;

@@ -5,7 +5,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -13,7 +12,6 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <system_error>
-#include <thread>
 
 #include "handy/common/error.h"
 #include "handy/io/builder.h"
@@ -35,16 +33,14 @@ namespace fs = std::filesystem;
 
 /// One line of the validation error for run i: where the user must look.
 std::string DescribeRunError(const StudyRun& run, size_t i, const InputError& e) {
-  if (e.where() == "--set") {
-    // An override: say which one (the study's set, the run's set, or the command line).
-    for (size_t k = run.overrides.size(); k-- > 0;) {
-      if (!KeyUnder(e.key(), OverrideKey(run.overrides[k]))) continue;
-      const std::string& origin = run.override_origins[k];
-      if (origin == "--set") {
-        return fmt::format("--set {}: {} (in run {} '{}')", e.key(), e.message(), i, run.label);
-      }
-      return fmt::format("{} ('{}'): {}: {}", origin, run.label, e.key(), e.message());
+  // An override: say which one (the study's set, the run's set, or the command line).
+  if (const auto k =
+          e.where() == "--set" ? detail::OverrideOf(run.overrides, e.key()) : std::nullopt) {
+    const std::string& origin = run.override_origins[*k];
+    if (origin == "--set") {
+      return fmt::format("--set {}: {} (in run {} '{}')", e.key(), e.message(), i, run.label);
     }
+    return fmt::format("{} ('{}'): {}: {}", origin, run.label, e.key(), e.message());
   }
   return fmt::format("runs[{}] ('{}'): {}", i, run.label, e.what());
 }
@@ -208,10 +204,9 @@ StudyResult RunStudy(const Study& study, const std::vector<Scenario>& scenarios,
   };
 
   // Each run builds its own model, controller and simulator, so runs share nothing mutable.
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i = next++; i < study.runs.size(); i = next++) {
-      if (options.stop && options.stop->load()) break;  // interrupted: start nothing new
+  detail::ForEachIndex(study.runs.size(), options.jobs, [&](size_t i) {
+    if (options.stop && options.stop->load()) return;  // interrupted: start nothing new
+    {
       const StudyRun& run = study.runs[i];
       StudyRunOutcome& o = result.runs[i];
       o.label = run.label;
@@ -223,7 +218,7 @@ StudyResult RunStudy(const Study& study, const std::vector<Scenario>& scenarios,
         run_options.stop = options.stop;
         o.result = RunScenario(scenarios[i], run_options);
         o.simulated = true;
-        if (o.result.status == SimulationStatus::kInterrupted) continue;  // nothing to write
+        if (o.result.status == SimulationStatus::kInterrupted) return;  // nothing to write
         if (!o.result.finished()) o.message = o.result.message;
         WriteRunFolder(o.result, staging / run.label, false);
         o.folder = run.label;
@@ -236,13 +231,7 @@ StudyResult RunStudy(const Study& study, const std::vector<Scenario>& scenarios,
                       o.StatusText(), o.message.empty() ? "" : ": " + o.message,
                       o.result.wall_time_s));
     }
-  };
-  const size_t jobs =
-      std::clamp<size_t>(static_cast<size_t>(std::max(options.jobs, 1)), 1, study.runs.size());
-  std::vector<std::thread> threads;
-  for (size_t j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
+  });
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -5,7 +5,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -16,7 +15,6 @@
 #include <set>
 #include <stdexcept>
 #include <system_error>
-#include <thread>
 
 #include "handy/common/error.h"
 #include "handy/io/builder.h"
@@ -123,18 +121,18 @@ SweepRun AtBounds(const Sweep& sweep, const SweepRun& run, bool high) {
 /// line's), else the base scenario.
 InputError SweepInputError(const Sweep& sweep, const SweepRun& run, const InputError& e,
                            const std::string& which) {
-  if (e.where() == "--set") {
-    for (size_t k = run.overrides.size(); k-- > 0;) {
-      const std::string okey = OverrideKey(run.overrides[k]);
-      if (!KeyUnder(e.key(), okey)) continue;
-      const std::string& origin = run.override_origins[k];
-      if (origin == "--set") return InputError("--set", e.key(), e.message() + " (" + which + ")");
-      const std::string key = origin == "set" ? "set." + okey : origin;
-      const std::string detail = e.key() != okey ? e.key() + ": " : "";
-      return InputError(
-          sweep.file, key,
-          fmt::format("{}{} ({}: --set {})", detail, e.message(), which, run.overrides[k]));
+  if (const auto k =
+          e.where() == "--set" ? detail::OverrideOf(run.overrides, e.key()) : std::nullopt) {
+    const std::string okey = OverrideKey(run.overrides[*k]);
+    const std::string& origin = run.override_origins[*k];
+    if (origin == "--set") {
+      return InputError("--set", e.key(), fmt::format("{} ({})", e.message(), which));
     }
+    const std::string key = origin == "set" ? "set." + okey : origin;
+    const std::string detail = e.key() != okey ? e.key() + ": " : "";
+    return InputError(
+        sweep.file, key,
+        fmt::format("{}{} ({}: --set {})", detail, e.message(), which, run.overrides[*k]));
   }
   return InputError(sweep.file, "base", fmt::format("{} ({})", e.what(), which));
 }
@@ -531,10 +529,9 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
 
   // Each run loads and builds its own scenario, model, controller and simulator: runs share
   // nothing mutable, and a run's outcome does not depend on which thread ran it.
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i = next++; i < runs.size(); i = next++) {
-      if (options.stop && options.stop->load()) break;  // interrupted: start nothing new
+  result.jobs = static_cast<int>(detail::ForEachIndex(runs.size(), options.jobs, [&](size_t i) {
+    if (options.stop && options.stop->load()) return;  // interrupted: start nothing new
+    {
       SweepRunOutcome& o = result.runs[i];
       try {
         const Scenario scenario = LoadScenario(sweep.base, runs[i].overrides);
@@ -560,7 +557,7 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
       } catch (...) {
         o.message = "unknown error";
       }
-      if (o.simulated && o.status == SimulationStatus::kInterrupted) break;
+      if (o.simulated && o.status == SimulationStatus::kInterrupted) return;  // not a row
       ended[i] = 1;
       if (options.progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
@@ -570,14 +567,8 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
       }
       TestPause("row");  // tests/app/signals_test.cc signals the sweep here
     }
-  };
-  const size_t jobs = std::clamp<size_t>(static_cast<size_t>(std::max(options.jobs, 1)), 1,
-                                         std::max<size_t>(runs.size(), 1));
-  result.jobs = static_cast<int>(jobs);
-  std::vector<std::thread> threads;
-  for (size_t j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
+  }));
+  result.jobs = std::max(result.jobs, 1);
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -1,5 +1,7 @@
 #include "handy/model/vehicle_model.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -44,8 +46,7 @@ Matrix6 CoriolisMatrix(const Matrix6& M, const Vector6& nu) {
 
 void ValidateVehicleParams(const VehicleParams& p) {
   if (!std::isfinite(p.mass) || !(p.mass > 0.0)) {
-    throw ConfigError("mass",
-                      "expected a positive finite mass [kg], got " + std::to_string(p.mass));
+    throw ConfigError("mass", fmt::format("expected a positive finite mass [kg], got {}", p.mass));
   }
   if (!AllFinite(p.r_G)) throw ConfigError("center_of_gravity", "expected finite coordinates");
   if (!AllFinite(p.r_B)) throw ConfigError("center_of_buoyancy", "expected finite coordinates");
@@ -56,10 +57,9 @@ void ValidateVehicleParams(const VehicleParams& p) {
   {
     Eigen::SelfAdjointEigenSolver<Matrix3> es(p.inertia_G);
     if (!(es.eigenvalues().minCoeff() > 0.0)) {  // NaN (an overflowing matrix) fails too
-      throw ConfigError("inertia",
-                        "the inertia matrix must be positive definite (smallest "
-                        "eigenvalue " +
-                            std::to_string(es.eigenvalues().minCoeff()) + ")");
+      throw ConfigError("inertia", fmt::format("the inertia matrix must be positive definite "
+                                               "(smallest eigenvalue {})",
+                                               es.eigenvalues().minCoeff()));
     }
   }
   if (!AllFinite(p.added_mass)) throw ConfigError("added_mass", "expected finite values");
@@ -69,17 +69,15 @@ void ValidateVehicleParams(const VehicleParams& p) {
   for (int i = 0; i < 6; ++i) {
     if (!(p.linear_damping(i) <= 0.0)) {
       throw ConfigError("damping.linear",
-                        "coefficients are Fossen's X_u..N_r and must be <= 0 "
-                        "(dissipative); got " +
-                            std::to_string(p.linear_damping(i)) + " for " +
-                            std::string(kDofNames[i]));
+                        fmt::format("coefficients are Fossen's X_u..N_r and must be <= 0 "
+                                    "(dissipative); got {} for {}",
+                                    p.linear_damping(i), kDofNames[i]));
     }
     if (!(p.quadratic_damping(i) <= 0.0)) {
       throw ConfigError("damping.quadratic",
-                        "coefficients are Fossen's X_uu..N_rr and must be <= 0 "
-                        "(dissipative); got " +
-                            std::to_string(p.quadratic_damping(i)) + " for " +
-                            std::string(kDofNames[i]));
+                        fmt::format("coefficients are Fossen's X_uu..N_rr and must be <= 0 "
+                                    "(dissipative); got {} for {}",
+                                    p.quadratic_damping(i), kDofNames[i]));
     }
   }
   if (!std::isfinite(p.weight) || !(p.weight >= 0.0))
@@ -96,10 +94,10 @@ void ValidateVehicleParams(const VehicleParams& p) {
   Eigen::SelfAdjointEigenSolver<Matrix6> es(M);
   if (!(es.eigenvalues().minCoeff() > 0.0)) {  // NaN eigenvalues fail too
     throw ConfigError("added_mass",
-                      "the mass matrix M = M_RB + M_A is not positive definite "
-                      "(smallest eigenvalue " +
-                          std::to_string(es.eigenvalues().minCoeff()) +
-                          "); added-mass coefficients X_udot..N_rdot are usually <= 0");
+                      fmt::format("the mass matrix M = M_RB + M_A is not positive definite "
+                                  "(smallest eigenvalue {}); added-mass coefficients "
+                                  "X_udot..N_rdot are usually <= 0",
+                                  es.eigenvalues().minCoeff()));
   }
   if (p.thrusters.empty()) throw ConfigError("thrusters", "a vehicle needs at least one thruster");
   if (p.thrusters.size() > static_cast<size_t>(kMaxThrusters)) {
@@ -122,9 +120,8 @@ void ValidateVehicleParams(const VehicleParams& p) {
       throw ConfigError(ThrusterKey(k, t, "min"), "limits must be numbers (NaN given)");
     }
     if (!(t.min_force <= t.max_force)) {
-      throw ConfigError(ThrusterKey(k, t, "min"), "min (" + std::to_string(t.min_force) +
-                                                      ") is greater than max (" +
-                                                      std::to_string(t.max_force) + ")");
+      throw ConfigError(ThrusterKey(k, t, "min"),
+                        fmt::format("min ({}) is greater than max ({})", t.min_force, t.max_force));
     }
     for (size_t j = 0; j < k; ++j) {
       const Thruster& o = p.thrusters[j];

@@ -86,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(
                {"--set", "vehicle.added_mass=[-1.88,-18.8,-18.8,0,-0.564,25]"},
                "",
                "--set vehicle.added_mass: the mass matrix M = M_RB + M_A is not positive definite "
-               "(smallest eigenvalue -24.392250); added-mass coefficients X_udot..N_rdot are "
+               "(smallest eigenvalue -24.39225); added-mass coefficients X_udot..N_rdot are "
                "usually <= 0"},
         BadRun{"dt <= 0 in the file",
                {},

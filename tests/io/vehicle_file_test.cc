@@ -201,14 +201,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"inertia not positive definite", "inertia",
                 "{matrix: [[0.1, 0.5, 0], [0.5, 0.6, 0], [0, 0, 0.6]]}",
                 "inertia: the inertia matrix must be positive definite (smallest eigenvalue "
-                "-0.209017)"},
+                "-0.2090169943749474)"},
         BadCase{"two inertia forms", "inertia.diagonal", "[1, 1, 1]",
                 "inertia: expected exactly one of shape (cylinder | box | ellipsoid), diagonal "
                 "or matrix, got shape and diagonal"},
         BadCase{"mass matrix not positive definite", "added_mass",
                 "[-1.88, -18.8, 30, 0, -0.564, -0.564]",
                 "added_mass: the mass matrix M = M_RB + M_A is not positive definite (smallest "
-                "eigenvalue -11.300000); added-mass coefficients X_udot..N_rdot are usually <= 0"},
+                "eigenvalue -11.3); added-mass coefficients X_udot..N_rdot are usually <= 0"},
         BadCase{"NaN", "damping.quadratic", "[-20.4, .nan, -156, -0.388, -8.41, -8.41]",
                 "damping.quadratic[1]: expected a number <= 0, got .nan"},
         BadCase{"short list", "center_of_gravity", "[0, 0]",

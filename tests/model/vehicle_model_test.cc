@@ -370,5 +370,31 @@ TEST(ValidateVehicleParams, NaNFailsEveryCheck) {
   EXPECT_NE(key_of(p).find("name"), std::string::npos);  // two empty names are duplicates too
 }
 
+TEST(ValidateVehicleParams, SmallValuesAreQuotedAsGivenNotRoundedToZero) {
+  // fmt's shortest form: std::to_string would print -1e-09 as "-0.000000".
+  auto message_of = [](const VehicleParams& p) -> std::string {
+    try {
+      ValidateVehicleParams(p);
+    } catch (const ConfigError& e) {
+      return e.message();
+    }
+    return "";
+  };
+  VehicleParams p = RsmParams();
+  p.mass = -1e-9;
+  EXPECT_NE(message_of(p).find("got -1e-09"), std::string::npos) << message_of(p);
+  p = RsmParams();
+  p.linear_damping(3) = 2.5e-7;
+  EXPECT_NE(message_of(p).find("got 2.5e-07 for roll"), std::string::npos) << message_of(p);
+  p = RsmParams();
+  p.quadratic_damping(5) = 1e-12;
+  EXPECT_NE(message_of(p).find("got 1e-12 for yaw"), std::string::npos) << message_of(p);
+  p = RsmParams();
+  p.thrusters[0].min_force = 1e-6;
+  p.thrusters[0].max_force = 5e-7;
+  EXPECT_NE(message_of(p).find("min (1e-06) is greater than max (5e-07)"), std::string::npos)
+      << message_of(p);
+}
+
 }  // namespace
 }  // namespace handy
