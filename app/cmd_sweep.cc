@@ -17,6 +17,7 @@
 #include "handy/io/interrupt.h"
 #include "handy/io/output_folder.h"
 #include "handy/io/sweep.h"
+#include "handy/io/sweep_report.h"
 #include "sweep_progress.h"
 
 namespace handy::cli {

@@ -7,6 +7,7 @@
 // sweep file and the key, with exit code 2 and no output folder.
 #include "handy/io/sweep.h"
 #include "handy/io/output_folder.h"
+#include "handy/io/sweep_report.h"
 
 #include <fmt/format.h>
 #include <gmock/gmock.h>

@@ -1,0 +1,79 @@
+// The statistics and reports of a sweep (src/io/sweep_report.cc): the quantities summarised
+// per grid point (SweepQuantities, from the metric list kMetricFields), their statistics
+// (SummarizeSweep), and the files RunSweep writes: runs.csv, summary.md, summary.json. The
+// sweep file, its expansion and the runs are in handy/io/sweep.h.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "handy/io/sweep.h"
+#include "handy/sim/metrics.h"
+
+namespace handy::io {
+
+/// Statistics of one quantity over the finished runs of a group (count 0: all zero).
+struct SweepStat {
+  size_t count = 0;
+  double mean = 0.0;
+  double stddev =
+      0.0;  ///< sample standard deviation, sqrt(sum (x - mean)^2 / (n - 1)); 0 for n = 1
+  double min = 0.0, max = 0.0;
+};
+
+/// The quantities summarised per group: the key in summary.json, the label in summary.md,
+/// and the value of a run (in the unit of the key's suffix).
+struct SweepQuantity {
+  std::string key;    ///< summary.json key: the metric's, in the table unit ("max_abs_e_x_mm")
+  std::string label;  ///< "peak e_x [mm]"
+  /// The metric (kMetricFields) in its table unit; null for the peak position error.
+  const MetricField* field = nullptr;
+  double Value(const Metrics& m) const;
+};
+/// The metrics the summaries show (kInSummaries of kMetricFields, in the tables' units:
+/// max_abs_e_{x,y,z}_mm, max_abs_e_psi_deg, max_abs_phi_deg, max_abs_theta_deg,
+/// max_thruster_force_N) and, after the z peak, max_abs_e_xyz_mm: the largest of the three
+/// peaks, the peak of the infinity norm of E's position error.
+const std::vector<SweepQuantity>& SweepQuantities();
+/// The index of a quantity in SweepQuantities() by its key.
+size_t SweepQuantityIndex(std::string_view key);
+
+/// One grid point (or the whole sweep without a grid).
+struct SweepGroup {
+  size_t point = 0;
+  std::string label;  ///< "trajectory.speed=0.15, controller.solution=roll", or "all runs"
+  size_t runs = 0, finished = 0;
+  size_t forbidden = 0;  ///< runs whose E a design rule forbids (SweepOptions::report_forbidden)
+  std::vector<SweepStat> stats;  ///< parallel to SweepQuantities()
+  bool has_worst = false;        ///< false when no run finished
+  size_t worst = 0;              ///< index of the finished run with the largest max_abs_e_xyz
+};
+
+std::vector<SweepGroup> SummarizeSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                                       const SweepResult& result);
+
+/// `handy run BASE --set 'KEY=VALUE' ... --out out/<sweep name>-<index>` for one run.
+std::string ReproduceCommand(const Sweep& sweep, const SweepRun& run);
+
+/// runs.csv: index, the grid columns, the Monte Carlo columns, status (finished, failed, or
+/// forbidden with report_forbidden), message, the
+/// metrics.json numbers (steps .. final_e_psi_deg, full precision), overrides (the
+/// ReproducingOverrides joined with ';'). Fields holding , " or a newline are quoted (RFC 4180).
+std::string RunsCsv(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                    const SweepResult& result);
+/// Per group runs, finished, mean / std / min / max of SweepQuantities and the worst run with
+/// its reproduction command; the failed runs' messages.
+std::string SweepSummaryMarkdown(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                                 const SweepResult& result);
+/// The same as JSON: {"sweep", "description", "sweep_file", "base", "grid_keys",
+/// "monte_carlo_keys", "runs", "finished", "failed", "wall_time_s", "runs_per_second", "jobs",
+/// "groups": [{"point", "values", "label", "runs", "finished", "failed", "stats": {KEY: {"mean",
+/// "std", "min", "max"}}, "worst": {"index", "max_abs_e_xyz_mm", "overrides", "command"}}],
+/// "worst", "failures": [{"index", "message"}]}.
+std::string SweepSummaryJson(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                             const SweepResult& result);
+/// "trajectory.speed=0.15, controller.solution=roll" (the grid values of a run), or "all runs".
+std::string SweepGridLabel(const Sweep& sweep, const SweepRun& run);
+
+}  // namespace handy::io
