@@ -63,9 +63,11 @@ echo "$out" | sed 's/^/  outside: /'
 # The build tree's handy on the same scenario, for the number to compare.
 "$BUILD/handy" run "$SOURCE/scenarios/paper-hr.yaml" --out "$WORK/ref" >/dev/null
 ref=$(/usr/bin/python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); print("%.2f" % (1e3*m["max_abs_e_y_m"]))' "$WORK/ref/metrics.json")
-echo "$out" | grep -qx "handy $VERSION" || fail "the outside project printed another version"
-echo "$out" | grep -qx "H(yaw, sway) = 5.000000" || fail "H(yaw, sway) is not 1/e_x = 5 (eq. 22)"
-echo "$out" | grep -qx "paper-hr: 15770 steps, peak |e_y| of E $ref mm" ||
+# grep reads a here-string, not a pipe: grep -q stops at the first match, and with pipefail
+# the writer's SIGPIPE would fail the line at random.
+grep -qx "handy $VERSION" <<<"$out" || fail "the outside project printed another version"
+grep -qx "H(yaw, sway) = 5.000000" <<<"$out" || fail "H(yaw, sway) is not 1/e_x = 5 (eq. 22)"
+grep -qx "paper-hr: 15770 steps, peak |e_y| of E $ref mm" <<<"$out" ||
   fail "the outside project's paper-hr run differs from the build tree's ($ref mm)"
 step "outside project: find_package(handy), handy::core, paper-hr $ref mm as the build tree"
 
