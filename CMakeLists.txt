@@ -38,7 +38,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)  # handy view compresses the replay data (src/io/replay.cc)
-# Boost.Math, header-only: Gauss-Legendre quadrature and TOMS 748 root finding of the eased turns.
+# Boost, header-only: Boost.Math (Gauss-Legendre quadrature and TOMS 748 root finding of the
+# eased turns) and Boost.Random (the sensor noise; public: include/handy/sim/sensors.h).
 find_package(Boost 1.71 REQUIRED)
 include(GNUInstallDirs)
 # Install rules without a COMPONENT (e.g. viewer/'s) belong to the runtime package (docs/install.md).
@@ -101,9 +102,10 @@ target_include_directories(handy_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# yaml-cpp is public: include/handy/io/yaml_reader.h includes it.
-target_link_libraries(handy_core PUBLIC Eigen3::Eigen yaml-cpp
-                      PRIVATE Boost::headers fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB)
+# yaml-cpp and Boost are public: include/handy/io/yaml_reader.h and include/handy/sim/sensors.h
+# include them.
+target_link_libraries(handy_core PUBLIC Eigen3::Eigen yaml-cpp Boost::headers
+                      PRIVATE fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(handy_core PRIVATE ${HANDY_WARNINGS})
 target_compile_features(handy_core PUBLIC cxx_std_20)
 if(HANDY_HAVE_NLOPT)

@@ -46,21 +46,11 @@ std::vector<std::string> SplitHeader(const std::string& header) {
 /// The rows io::WriteTimeseriesCsv writes, as numbers (same order, same values).
 Eigen::MatrixXd TimeseriesTable(const io::RunResult& r, Eigen::Index num_columns) {
   Eigen::MatrixXd table(static_cast<Eigen::Index>(r.samples.size()), num_columns);
+  std::vector<double> row;
   for (size_t k = 0; k < r.samples.size(); ++k) {
-    const Sample& s = r.samples[k];
-    auto row = table.row(static_cast<Eigen::Index>(k));
-    Eigen::Index c = 0;
-    row(c++) = s.t;
-    for (int i = 0; i < 6; ++i) row(c++) = s.eta(i);
-    for (int i = 0; i < 6; ++i) row(c++) = s.nu(i);
-    for (int i = 0; i < 6; ++i) row(c++) = s.ref.eta(i);
-    for (int i = 0; i < 6; ++i) row(c++) = s.error(i);
-    const Vector6 eta_E = TrackingPointPose(s.eta, EulerTrig(s.eta.tail<3>()), r.tracking_point);
-    for (int i = 0; i < 3; ++i) row(c++) = eta_E(i);
-    for (Eigen::Index i = 0; i < s.control.u.size(); ++i) row(c++) = s.control.u(i);
-    for (int i = 0; i < 6; ++i) row(c++) = s.control.tau(i);
-    for (int i = 0; i < 6; ++i) row(c++) = s.control.nu_c(i);
-    row(c++) = s.control.saturated ? 1.0 : 0.0;
+    io::TimeseriesRow(r, r.samples[k], &row);
+    for (Eigen::Index c = 0; c < num_columns; ++c)
+      table(static_cast<Eigen::Index>(k), c) = row[static_cast<size_t>(c)];
   }
   return table;
 }
@@ -70,7 +60,7 @@ std::unique_ptr<RunRecord> RunWithoutGil(const io::Scenario& scenario) {
   auto record = std::make_unique<RunRecord>();
   py::gil_scoped_release release;
   record->result = io::RunScenario(scenario);
-  record->columns = SplitHeader(io::TimeseriesHeader(record->result.thruster_names));
+  record->columns = SplitHeader(io::TimeseriesHeader(record->result));
   record->table =
       TimeseriesTable(record->result, static_cast<Eigen::Index>(record->columns.size()));
   return record;

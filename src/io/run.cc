@@ -55,6 +55,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   for (const Thruster& t : b.model->params().thrusters) r.thruster_names.push_back(t.name);
   if (options.resolved_yaml) r.resolved_yaml = ResolvedScenarioYaml(scenario, b);
 
+  r.logs_commands = sim.plant().forces_differ();
+  r.logs_measured = sim.sensing();
   r.samples.reserve(static_cast<size_t>(sim.num_steps()) + 1);
   ProgressData pd{&options, sim.duration()};
   const auto start = std::chrono::steady_clock::now();
@@ -70,12 +72,41 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   return r;
 }
 
-std::string TimeseriesHeader(const std::vector<std::string>& names) {
+std::string TimeseriesHeader(const RunResult& r) {
   std::string h =
       "t,x,y,z,phi,theta,psi,u,v,w,p,q,r,x_d,y_d,z_d,phi_d,theta_d,psi_d,"
       "e_x,e_y,e_z,e_phi,e_theta,e_psi,x_E,y_E,z_E,";
-  for (const std::string& n : names) h += "F_" + n + ",";
-  return h + "tau_X,tau_Y,tau_Z,tau_K,tau_M,tau_N,u_c,v_c,w_c,p_c,q_c,r_c,saturated";
+  for (const std::string& n : r.thruster_names) h += "F_" + n + ",";
+  if (r.logs_commands)
+    for (const std::string& n : r.thruster_names) h += "F_cmd_" + n + ",";
+  h += "tau_X,tau_Y,tau_Z,tau_K,tau_M,tau_N,u_c,v_c,w_c,p_c,q_c,r_c,saturated";
+  if (r.logs_measured) {
+    h += ",x_meas,y_meas,z_meas,phi_meas,theta_meas,psi_meas,u_meas,v_meas,w_meas,p_meas,"
+         "q_meas,r_meas";
+  }
+  return h;
+}
+
+void TimeseriesRow(const RunResult& r, const Sample& s, std::vector<double>* row) {
+  row->clear();
+  const auto put = [row](const auto& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i) row->push_back(v(i));
+  };
+  row->push_back(s.t);
+  put(s.eta);
+  put(s.nu);
+  put(s.ref.eta);
+  put(s.error);
+  put(s.eta_E.head<3>());
+  put(s.force);
+  if (r.logs_commands) put(s.control.u);
+  put(s.control.tau);
+  put(s.control.nu_c);
+  row->push_back(s.control.saturated ? 1.0 : 0.0);
+  if (r.logs_measured) {
+    put(s.eta_measured);
+    put(s.nu_measured);
+  }
 }
 
 void WriteTimeseriesCsv(const RunResult& r, const fs::path& file) {
@@ -87,20 +118,14 @@ void WriteTimeseriesCsv(const RunResult& r, const fs::path& file) {
     ok = ok && std::fwrite(buf.data(), 1, buf.size(), f) == buf.size();
     buf.clear();
   };
-  fmt::format_to(std::back_inserter(buf), "{}\n", TimeseriesHeader(r.thruster_names));
+  fmt::format_to(std::back_inserter(buf), "{}\n", TimeseriesHeader(r));
+  std::vector<double> row;
   for (const Sample& s : r.samples) {
+    TimeseriesRow(r, s, &row);
     auto out = std::back_inserter(buf);
-    fmt::format_to(out, "{}", s.t);
-    for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.eta(i));
-    for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.nu(i));
-    for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.ref.eta(i));
-    for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.error(i));
-    for (int i = 0; i < 3; ++i) fmt::format_to(out, ",{}", s.eta_E(i));
-    for (Eigen::Index k = 0; k < s.control.u.size(); ++k)
-      fmt::format_to(out, ",{}", s.control.u(k));
-    for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.control.tau(i));
-    for (int i = 0; i < 6; ++i) fmt::format_to(out, ",{}", s.control.nu_c(i));
-    fmt::format_to(out, ",{}\n", s.control.saturated ? 1 : 0);
+    fmt::format_to(out, "{}", row[0]);
+    for (size_t i = 1; i < row.size(); ++i) fmt::format_to(out, ",{}", row[i]);
+    fmt::format_to(out, "\n");
     if (buf.size() > (1 << 20)) flush();
   }
   flush();

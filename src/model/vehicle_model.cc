@@ -8,6 +8,7 @@
 #include <cmath>
 #include <set>
 
+#include "handy/actuation/thruster_dynamics.h"
 #include "handy/common/error.h"
 
 namespace handy {
@@ -63,6 +64,19 @@ void ValidateVehicleParams(const VehicleParams& p) {
     }
   }
   if (!AllFinite(p.added_mass)) throw ConfigError("added_mass", "expected finite values");
+  {
+    const Matrix6& A = p.added_mass_off_diagonal;
+    if (!AllFinite(A)) throw ConfigError("added_mass", "expected finite values");
+    if (!A.diagonal().isZero(0.0)) {
+      throw ConfigError("added_mass",
+                        "the off-diagonal part must have a zero diagonal (the diagonal is "
+                        "X_udot..N_rdot)");
+    }
+    // Symmetric, as Fossen's parametrisation of C_A from M_A requires (Thm 3.2).
+    if ((A - A.transpose()).norm() > 1e-9 * (1.0 + A.norm())) {
+      throw ConfigError("added_mass", "the added-mass matrix must be symmetric");
+    }
+  }
   if (!AllFinite(p.linear_damping)) throw ConfigError("damping.linear", "expected finite values");
   if (!AllFinite(p.quadratic_damping))
     throw ConfigError("damping.quadratic", "expected finite values");
@@ -85,7 +99,8 @@ void ValidateVehicleParams(const VehicleParams& p) {
   if (!std::isfinite(p.buoyancy) || !(p.buoyancy >= 0.0))
     throw ConfigError("buoyancy", "expected a finite buoyancy >= 0 [N]");
   const Matrix6 M =
-      RigidBodyMassMatrix(p.mass, p.r_G, p.inertia_G) - Matrix6(p.added_mass.asDiagonal());
+      RigidBodyMassMatrix(p.mass, p.r_G, p.inertia_G) - Matrix6(p.added_mass.asDiagonal()) -
+      p.added_mass_off_diagonal;
   if (!M.allFinite()) {
     throw ConfigError("mass",
                       "the mass matrix M = M_RB + M_A overflows (its entries are not finite: "
@@ -134,6 +149,7 @@ void ValidateVehicleParams(const VehicleParams& p) {
       }
     }
   }
+  ValidateThrusterResponse(p.thrusters);
   if (ActuatedDofs(ConfigurationMatrix(p.thrusters)).sum() == 0.0) {
     throw ConfigError("thrusters",
                       "the thrusters actuate no DOF independently (every unit wrench "
@@ -145,6 +161,7 @@ VehicleModel::VehicleModel(VehicleParams params) : params_(std::move(params)) {
   ValidateVehicleParams(params_);
   M_RB_ = RigidBodyMassMatrix(params_.mass, params_.r_G, params_.inertia_G);
   M_A_ = -Matrix6(params_.added_mass.asDiagonal());
+  if (!params_.added_mass_off_diagonal.isZero(0.0)) M_A_ -= params_.added_mass_off_diagonal;
   M_ = M_RB_ + M_A_;
   M_inv_ = M_.inverse();
   B_ = ConfigurationMatrix(params_.thrusters);

@@ -27,9 +27,9 @@ Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt, double fro
     max_psi = std::max(max_psi, std::abs(s.error(5)));
     max_phi = std::max(max_phi, std::abs(Ssa(s.eta(3))));
     max_theta = std::max(max_theta, std::abs(Ssa(s.eta(4))));
-    if (i + 1 < n && s.control.u.size() > 0) {  // controls applied over [t_i, t_i + dt)
-      m.max_thruster_force_N = std::max(m.max_thruster_force_N, s.control.u.cwiseAbs().maxCoeff());
-      m.thrust_effort_N2s += dt * s.control.u.squaredNorm();
+    if (i + 1 < n && s.force.size() > 0) {  // forces applied over [t_i, t_i + dt)
+      m.max_thruster_force_N = std::max(m.max_thruster_force_N, s.force.cwiseAbs().maxCoeff());
+      m.thrust_effort_N2s += dt * s.force.squaredNorm();
     }
   }
   const Vector3 rms =

@@ -9,7 +9,6 @@
 #include "handy/common/error.h"
 #include "handy/common/field.h"
 #include "handy/guidance/kinematic_guidance.h"
-#include "handy/sim/plant_step.h"
 
 namespace handy {
 namespace {
@@ -19,10 +18,20 @@ constexpr const char* kStateNames[12] = {"x", "y", "z", "phi", "theta", "psi",
 
 Simulator::Simulator(const VehicleModel& model, Controller& controller,
                      const Trajectory& trajectory, const SimulationConfig& config)
-    : model_(model), controller_(controller), trajectory_(trajectory), config_(config) {
+    : controller_(controller),
+      trajectory_(trajectory),
+      config_(config),
+      plant_(config.plant ? *config.plant : model, config.faults, config.dt > 0.0 ? config.dt : 1.0,
+             config.plant != nullptr),
+      sensors_(config.sensors) {
   RequireNumber("dt", config_.dt, Positive("s"));
   if (std::isnan(config_.duration) || std::isinf(config_.duration)) {
     throw ConfigError("duration", "expected a finite duration [s]");
+  }
+  if (config_.control_every < 1) {
+    throw ConfigError("control_every",
+                      fmt::format("expected a whole number of plant steps >= 1, got {}",
+                                  config_.control_every));
   }
   if (!config_.eta0.allFinite()) throw ConfigError("eta0", "the initial pose is not finite");
   if (std::abs(config_.eta0(kPitch)) > config_.max_pitch) {  // J2 (eq. 2c) singular at ±90 deg
@@ -56,49 +65,53 @@ Simulator::Simulator(const VehicleModel& model, Controller& controller,
   }
   num_steps_ = static_cast<long>(steps);
   if (num_steps_ < 1) throw ConfigError("duration", "the run has no step");
+  sensing_ = config_.sensors.enabled();
+  control_dt_ = config_.control_every * config_.dt;
   Reset();
 }
 
 void Simulator::Reset() noexcept {
-  x_.head<6>() = config_.eta0;
-  x_.tail<6>() = config_.nu0;
+  plant_.Reset(config_.eta0, config_.nu0);
+  sensors_.Reset();
   k_ = 0;
   t_ = 0.0;
+  until_control_ = 0;
   message_.clear();
   controller_.Reset();
 }
 
 SimulationStatus Simulator::Check(double t) noexcept {
-  if (!x_.allFinite()) {  // one vectorised test; the loop only names the culprit
+  const Vector12& x = plant_.state();
+  if (!x.allFinite()) {  // one vectorised test; the loop only names the culprit
     for (int i = 0; i < 12; ++i) {
-      if (!std::isfinite(x_(i))) {
+      if (!std::isfinite(x(i))) {
         char buf[128];
         std::snprintf(buf, sizeof buf, "t = %.3f s: the state became non-finite (%s = %g)", t,
-                      kStateNames[i], x_(i));
+                      kStateNames[i], x(i));
         message_ = buf;
         return SimulationStatus::kNonFinite;
       }
     }
   }
-  if (std::abs(x_(4)) > config_.max_pitch) {  // theta stays in (-90, 90) deg up to J2's singularity
+  if (std::abs(x(4)) > config_.max_pitch) {  // theta stays in (-90, 90) deg up to J2's singularity
     char buf[160];
     std::snprintf(buf, sizeof buf,
                   "t = %.3f s: pitch reached %.2f deg, at the Euler-angle singularity of J2 "
                   "(eq. 2c, theta = ±90 deg)",
-                  t, Deg(x_(4)));
+                  t, Deg(x(4)));
     message_ = buf;
     return SimulationStatus::kSingularAttitude;
   }
-  const double pos = x_.head<3>().norm();
+  const double pos = x.head<3>().norm();
   Eigen::Index fastest = 0;
-  const double vel = x_.tail<6>().cwiseAbs().maxCoeff(&fastest);
+  const double vel = x.tail<6>().cwiseAbs().maxCoeff(&fastest);
   if (pos > config_.max_position || vel > config_.max_velocity) {
     char buf[192];
     if (vel > config_.max_velocity) {
       std::snprintf(buf, sizeof buf,
                     "t = %.3f s: the state diverged (%s = %.3g, above the "
                     "bound %.3g)",
-                    t, kStateNames[6 + fastest], x_(6 + fastest), config_.max_velocity);
+                    t, kStateNames[6 + fastest], x(6 + fastest), config_.max_velocity);
     } else {
       std::snprintf(buf, sizeof buf,
                     "t = %.3f s: the state diverged (|position| = %.3g m, "
@@ -111,21 +124,20 @@ SimulationStatus Simulator::Check(double t) noexcept {
   return SimulationStatus::kRunning;
 }
 
-SimulationStatus Simulator::Step(Sample* s) noexcept {
+inline bool Simulator::Control(const EulerTrig& c, Sample* s, double dt) noexcept {
   ControlInput in;
   in.t = t_;
-  in.eta = x_.head<6>();
-  in.nu = x_.tail<6>();
-  in.ref = trajectory_.Evaluate(t_);
-  s->t = t_;
-  s->eta = in.eta;
-  s->nu = in.nu;
-  s->ref = in.ref;
-  const EulerTrig c(in.eta.tail<3>());  // shared by the controller, the logged error and RK4
-  in.trig = &c;
-  s->eta_E = TrackingPointPose(in.eta, c, tracking_point_);
-  s->error = TrackingErrorOf(in.ref, s->eta_E);
-  controller_.Step(in, config_.dt, &s->control);
+  in.ref = s->ref;
+  if (sensing_) {  // the controller gets the measurement, delayed, and computes its own trig
+    measured_ = sensors_.Measure(s->eta, s->nu);
+    in.eta = measured_.eta;
+    in.nu = measured_.nu;
+  } else {
+    in.eta = s->eta;
+    in.nu = s->nu;
+    in.trig = &c;  // shared with the logged error and RK4
+  }
+  controller_.Step(in, dt, &s->control);
   for (Eigen::Index i = 0; i < s->control.u.size(); ++i) {
     if (!std::isfinite(s->control.u(i))) {
       char buf[128];
@@ -134,11 +146,36 @@ SimulationStatus Simulator::Step(Sample* s) noexcept {
                     "(thruster %ld = %g)",
                     t_, static_cast<long>(i), s->control.u(i));
       message_ = buf;
-      return SimulationStatus::kNonFinite;
+      return false;
     }
   }
-  // The plant over [t_k, t_k + dt] by RK4 with the control held (zero-order hold).
-  x_ = PlantRk4Step(model_, x_, c, s->control.tau, config_.current_ned, config_.dt);
+  return true;
+}
+
+SimulationStatus Simulator::Step(Sample* s) noexcept {
+  const Vector12& x = plant_.state();
+  s->t = t_;
+  s->eta = x.head<6>();
+  s->nu = x.tail<6>();
+  s->ref = trajectory_.Evaluate(t_);
+  const EulerTrig c(s->eta.tail<3>());  // shared by the logged error, the controller and RK4
+  s->eta_E = TrackingPointPose(s->eta, c, tracking_point_);
+  s->error = TrackingErrorOf(s->ref, s->eta_E);
+  // Sample and hold: the controller runs every control_every steps, over that period.
+  if (until_control_ == 0) {
+    if (!Control(c, s, control_dt_)) return SimulationStatus::kNonFinite;
+    if (config_.control_every > 1) held_ = s->control;
+    until_control_ = config_.control_every;
+  } else {
+    s->control = held_;
+  }
+  --until_control_;
+  if (sensing_) {
+    s->eta_measured = measured_.eta;
+    s->nu_measured = measured_.nu;
+  }
+  // The plant over [t_k, t_k + dt] by RK4, the commands held (zero-order hold).
+  plant_.Step(c, s->control.u, s->control.tau, t_, config_.current_ned, &s->force);
   ++k_;
   t_ = static_cast<double>(k_) * config_.dt;
   const SimulationStatus st = Check(t_);
@@ -164,16 +201,22 @@ SimulationStatus Simulator::Run(std::vector<Sample>* log, void (*progress)(doubl
     if (progress && k_ % every == 0) progress(static_cast<double>(k_) / num_steps_, progress_data);
   }
   if (st == SimulationStatus::kFinished && log) {
-    // The final state, with the control that would be applied there.
+    // The final state, with the control that would be applied there (not applied).
     Sample last;
     last.t = t_;
-    last.eta = x_.head<6>();
-    last.nu = x_.tail<6>();
+    last.eta = plant_.state().head<6>();
+    last.nu = plant_.state().tail<6>();
     last.ref = trajectory_.Evaluate(t_);
     last.eta_E = TrackingPointPose(last.eta, EulerTrig(last.eta.tail<3>()), tracking_point_);
     last.error = TrackingErrorOf(last.ref, last.eta_E);
     ControlInput in{t_, last.eta, last.nu, last.ref};
+    if (sensing_) {
+      const Measurement& m = sensors_.Measure(last.eta, last.nu);
+      in.eta = last.eta_measured = m.eta;
+      in.nu = last.nu_measured = m.nu;
+    }
     controller_.Step(in, 0.0, &last.control);
+    last.force = plant_.Forces(last.control.u, t_);
     log->push_back(last);
   }
   return st;

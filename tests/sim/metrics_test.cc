@@ -21,6 +21,7 @@ Sample MakeSample(double t, double ex, double ey, double ez, double epsi, double
   s.eta(3) = phi;
   s.control.u.resize(2);
   s.control.u << u0, u1;
+  s.force = s.control.u;  // the thrusters exert what they are commanded
   return s;
 }
 

@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -288,6 +290,137 @@ TEST(Simulator, RunStopsAtTheStepBoundaryAfterAStopRequest) {
   Simulator fresh(*model, controller, *scan, sc);
   EXPECT_EQ(fresh.Run(&log, nullptr, nullptr, &stop), SimulationStatus::kInterrupted);
   EXPECT_EQ(fresh.step_index(), 0);
+}
+
+// --- Sample and hold, sensing and the plant apart ---
+
+/// The paper task's first `seconds` with H_p and the given configuration; the whole log.
+std::vector<Sample> RunPaperStart(const SimulationConfig& config, double seconds,
+                                  const VehicleModel* plant = nullptr) {
+  const auto model = testing::RsmModel();
+  const auto scan = testing::PaperScan();
+  HandyController controller(model, testing::PaperControllerParams(testing::RollCompensation()));
+  SimulationConfig sc = config;
+  sc.duration = seconds;
+  Simulator sim(plant ? *plant : *model, controller, *scan, sc);
+  std::vector<Sample> log;
+  log.reserve(static_cast<size_t>(sim.num_steps()) + 1);
+  EXPECT_EQ(sim.Run(&log), SimulationStatus::kFinished) << sim.message();
+  return log;
+}
+
+void ExpectSameRun(const std::vector<Sample>& a, const std::vector<Sample>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].eta, b[k].eta) << "sample " << k;
+    ASSERT_EQ(a[k].nu, b[k].nu) << "sample " << k;
+    ASSERT_EQ(a[k].control.u, b[k].control.u) << "sample " << k;
+    ASSERT_EQ(a[k].force, b[k].force) << "sample " << k;
+  }
+}
+
+TEST(Simulator, ControlEveryNHoldsTheOutputOverNPlantSteps) {
+  SimulationConfig sc = testing::PaperStart(Vector3(0.0, 0.05, 2.0));  // off the path: u varies
+  sc.control_every = 5;
+  const std::vector<Sample> log = RunPaperStart(sc, 2.0);
+  ASSERT_EQ(log.size(), 201u);
+  int changes = 0;
+  for (size_t k = 1; k + 1 < log.size(); ++k) {
+    if (k % 5 != 0) {
+      EXPECT_EQ(log[k].control.u, log[k - 1].control.u) << "step " << k;
+      EXPECT_EQ(log[k].control.tau, log[k - 1].control.tau) << "step " << k;
+    } else {
+      changes += log[k].control.u != log[k - 1].control.u ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(changes, 39);  // every control instant gives a new output
+  // The controller runs on the sampled state at t_k with a period of 5 dt: its output at a
+  // control instant is the one a fresh controller with the same integral gives there.
+  const auto model = testing::RsmModel();
+  const auto scan = testing::PaperScan();
+  HandyController ctl(model, testing::PaperControllerParams(testing::RollCompensation()));
+  Simulator sim(*model, ctl, *scan, sc);
+  Sample s;
+  for (int k = 0; k < 10; ++k) ASSERT_EQ(sim.Step(&s), SimulationStatus::kRunning);
+  const Vector6 chi = ctl.integral_state();  // after two control instants: chi = 5 dt (e_0 + e_5)
+  HandyController probe(model, testing::PaperControllerParams(testing::RollCompensation()));
+  ControlInput in{0.0, sc.eta0, sc.nu0, scan->Evaluate(0.0)};
+  ControlOutput out;
+  probe.Step(in, 0.05, &out);
+  in = ControlInput{0.05, log[5].eta, log[5].nu, scan->Evaluate(0.05)};
+  probe.Step(in, 0.05, &out);
+  EXPECT_EQ(probe.integral_state(), chi);
+  ASSERT_EQ(sim.Step(&s), SimulationStatus::kRunning);  // step 10, a control instant
+  in = ControlInput{0.1, s.eta, s.nu, scan->Evaluate(0.1)};
+  probe.Step(in, 0.05, &out);
+  EXPECT_EQ(out.u, s.control.u);
+}
+
+TEST(Simulator, DelayActsOnTheMeasurementOfKPeriodsBefore) {
+  for (int every : {1, 3}) {
+    SCOPED_TRACE("control_every " + std::to_string(every));
+    SimulationConfig sc = testing::PaperStart(Vector3(0.0, 0.05, 2.0));
+    sc.control_every = every;
+    sc.sensors.delay = 4;
+    const std::vector<Sample> log = RunPaperStart(sc, 1.5);
+    for (size_t k = 0; k + 1 < log.size(); ++k) {
+      const long j = static_cast<long>(k) / every;    // control instant of step k
+      const long from = std::max(0L, j - 4) * every;  // the step it measured at
+      ASSERT_EQ(log[k].eta_measured, log[static_cast<size_t>(from)].eta) << "step " << k;
+      ASSERT_EQ(log[k].nu_measured, log[static_cast<size_t>(from)].nu) << "step " << k;
+    }
+    // And the controller acted on it: its output is the one computed from that measurement.
+    EXPECT_NE(log[40].control.u,
+              RunPaperStart(testing::PaperStart(Vector3(0.0, 0.05, 2.0)), 1.5)[40].control.u);
+  }
+}
+
+TEST(Simulator, NoiseSameSeedSameRunDifferentSeedsDiffer) {
+  SimulationConfig sc = testing::PaperStart();
+  sc.sensors.eta_sigma << 0.002, 0.002, 0.002, 0.001, 0.001, 0.001;
+  sc.sensors.nu_sigma << 0.005, 0.005, 0.005, 0.002, 0.002, 0.002;
+  sc.sensors.seed = 11;
+  const std::vector<Sample> a = RunPaperStart(sc, 3.0), b = RunPaperStart(sc, 3.0);
+  ExpectSameRun(a, b);
+  for (size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k].eta_measured, b[k].eta_measured);
+  sc.sensors.seed = 12;
+  const std::vector<Sample> c = RunPaperStart(sc, 3.0);
+  EXPECT_NE(a[1].eta_measured, c[1].eta_measured);
+  EXPECT_NE(a.back().eta, c.back().eta);  // the noise reaches the plant through the controller
+  // The logged state is the true one: the measured one differs from it by the noise.
+  EXPECT_NE(a[10].eta, a[10].eta_measured);
+  EXPECT_LT((a[10].eta - a[10].eta_measured).cwiseAbs().maxCoeff(), 0.02);
+}
+
+TEST(Simulator, APlantOfTheSameVehicleReproducesTheNominalRunBitForBit) {
+  const SimulationConfig sc = testing::PaperStart(Vector3(0.0, 0.05, 2.0));
+  const std::vector<Sample> nominal = RunPaperStart(sc, 20.0);
+  SimulationConfig apart = sc;
+  apart.plant = std::make_shared<const VehicleModel>(testing::RsmParams());  // its own object
+  ExpectSameRun(nominal, RunPaperStart(apart, 20.0));
+  // A heavier plant changes the run; the controller keeps its model (the RSM it was built on).
+  VehicleParams heavy = testing::RsmParams();
+  heavy.mass *= 1.2;
+  apart.plant = std::make_shared<const VehicleModel>(heavy);
+  const std::vector<Sample> perturbed = RunPaperStart(apart, 20.0);
+  EXPECT_NE(perturbed.back().eta, nominal.back().eta);
+  EXPECT_EQ(perturbed[0].control.u, nominal[0].control.u);  // same model, same first command
+}
+
+TEST(Simulator, ControlEveryBelowOneIsAConfigError) {
+  const auto model = testing::RsmModel();
+  const auto scan = testing::PaperScan();
+  HandyController controller(model, testing::PaperControllerParams(testing::RollCompensation()));
+  for (int every : {0, -3}) {
+    SimulationConfig sc = testing::PaperStart();
+    sc.control_every = every;
+    try {
+      Simulator sim(*model, controller, *scan, sc);
+      ADD_FAILURE() << "control_every " << every << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "control_every");
+    }
+  }
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // The simulation step never touches the heap (fixed-size Eigen in the hot path): 1000 steps of
 // Simulator::Step and a whole Simulator::Run with a reserved log, with and without saturated
-// thrusters, make no heap call (testing/allocation_counter.h counts them), nor 1500 steps
-// through an eased junction (positions by quadrature, the LOS projection onto an easement) with
-// H_p, LOS and SMC. Each controller kind's Step alone is covered by the controller contract
+// thrusters, with the plant's effects (thruster response, faults, noise, delay, a control
+// period of several steps), make no heap call (testing/allocation_counter.h counts them), nor 1500
+// steps through an eased junction (positions by quadrature, the LOS projection onto an easement)
+// with H_p, LOS and SMC. Each controller kind's Step alone is covered by the controller contract
 // (tests/control).
 #include <gtest/gtest.h>
 
@@ -48,11 +49,12 @@ std::vector<Thruster> LimitedRsmThrusters(double limit) {
   return t;
 }
 
-void ExpectSimulatorAllocationFree(std::shared_ptr<const VehicleModel> model,
-                                   bool expect_saturation) {
+void ExpectSimulatorAllocationFree(
+    std::shared_ptr<const VehicleModel> model, bool expect_saturation,
+    const SimulationConfig& config = testing::PaperStart(Vector3(0.0, 0.05, 2.0))) {
   const auto scan = testing::PaperScan();
   HandyController controller(model, testing::PaperControllerParams(testing::RollCompensation()));
-  SimulationConfig sc = testing::PaperStart(Vector3(0.0, 0.05, 2.0));
+  SimulationConfig sc = config;
   sc.duration = 10.0;  // 1000 steps
   Simulator sim(*model, controller, *scan, sc);
   ASSERT_EQ(sim.num_steps(), 1000);
@@ -133,6 +135,26 @@ TEST(NoAllocation, SimulatorStepThroughEasedJunctions) {
     EXPECT_TRUE(in_easement);
     EXPECT_EQ(counted, 0);
   }
+}
+
+// The plant apart with every effect on: thruster lag, rate limit and dead band, two faults,
+// sensor noise with a delay, and a control period of three plant steps.
+TEST(NoAllocation, SimulatorStepAndRunWithThePlantsEffects) {
+  HANDY_SKIP_WITHOUT_ALLOCATION_COUNTER();
+  VehicleParams p = testing::RsmParams();
+  p.thrusters = LimitedRsmThrusters(4.0);
+  for (Thruster& t : p.thrusters) t.time_constant = 0.05;
+  p.thrusters[1].rate_limit = 20.0;
+  p.thrusters[2].dead_band = 0.05;
+  p.thrusters[3].time_constant = 0.003;  // below dt
+  SimulationConfig sc = testing::PaperStart(Vector3(0.0, 0.05, 2.0));
+  sc.plant = std::make_shared<const VehicleModel>(p);
+  sc.faults = {{0, 4.0, 0.5}, {2, 6.5, 0.0}};
+  sc.sensors.eta_sigma.setConstant(0.001);
+  sc.sensors.nu_sigma.setConstant(0.002);
+  sc.sensors.delay = 2;
+  sc.control_every = 3;
+  ExpectSimulatorAllocationFree(std::make_shared<const VehicleModel>(p), true, sc);
 }
 
 }  // namespace

@@ -10,15 +10,30 @@
 namespace handy {
 
 /// One fixed thruster: a force of magnitude u along `direction`, applied at `position`.
+/// The allocation commands a force; the plant's thruster produces it through its response
+/// (time_constant, rate_limit, dead_band: actuation/thruster_dynamics.h). The controllers use
+/// only the geometry and the limits.
 struct Thruster {
   std::string name;
   Vector3 position = Vector3::Zero();    ///< [m] point of application in the body frame
   Vector3 direction = Vector3::UnitX();  ///< unit thrust direction in the body frame
   double min_force = -std::numeric_limits<double>::infinity();  ///< [N]
   double max_force = std::numeric_limits<double>::infinity();   ///< [N]
+  /// [s] first-order lag of the force towards the command, F_dot = (u - F) / T; 0: instant.
+  double time_constant = 0.0;
+  /// [N/s] largest |F_dot|; infinity: none.
+  double rate_limit = std::numeric_limits<double>::infinity();
+  /// [N] a command with |u| below it gives no force; 0: none.
+  double dead_band = 0.0;
+
   bool limited() const noexcept {
     return min_force > -std::numeric_limits<double>::infinity() ||
            max_force < std::numeric_limits<double>::infinity();
+  }
+  /// The force differs from the command (lag, rate limit or dead band).
+  bool has_dynamics() const noexcept {
+    return time_constant != 0.0 || rate_limit != std::numeric_limits<double>::infinity() ||
+           dead_band != 0.0;
   }
 };
 

@@ -44,6 +44,12 @@ struct RunResult {
   double dt = 0.0;      ///< [s]
   Vector3 tracking_point = Vector3::Zero();  ///< [m] E (body frame), for x_E, y_E, z_E
   std::vector<std::string> thruster_names;
+  /// The thrusters' forces differ from their commands (a response or a fault): the timeseries
+  /// has F_cmd_<name> columns beside F_<name>.
+  bool logs_commands = false;
+  /// The controller was not given the true state (noise or delay): the timeseries has the
+  /// measured eta and nu columns.
+  bool logs_measured = false;
   std::vector<Sample> samples;  ///< t_0 .. t_N (a failed run: up to the failing step)
   Metrics metrics;              ///< steps and sim_time_s are the simulator's
   double wall_time_s = 0.0;     ///< [s] simulation only
@@ -64,8 +70,12 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
 /// stays). Throws InputError (refusal) or std::runtime_error (I/O).
 void WriteRunFolder(const RunResult& result, const std::filesystem::path& dir, bool force);
 
-/// The exact timeseries.csv header for these thruster names (no newline).
-std::string TimeseriesHeader(const std::vector<std::string>& thruster_names);
+/// The exact timeseries.csv header of a run (no newline): the columns of every run, F_cmd_<name>
+/// after the F_<name> when logs_commands, the measured state x_meas..r_meas at the end when
+/// logs_measured.
+std::string TimeseriesHeader(const RunResult& result);
+/// The values of one row of the timeseries, in the header's order (saturated as 0 or 1).
+void TimeseriesRow(const RunResult& result, const Sample& sample, std::vector<double>* row);
 /// Writes the timeseries (header + one row per sample); throws std::runtime_error on I/O.
 void WriteTimeseriesCsv(const RunResult& result, const std::filesystem::path& file);
 /// metrics.json text (keys in the order of the shared brief).

@@ -21,7 +21,10 @@ struct VehicleParams {
   Vector3 r_G = Vector3::Zero();         ///< [m] centre of gravity in the body frame
   Vector3 r_B = Vector3::Zero();         ///< [m] centre of buoyancy in the body frame
   Matrix3 inertia_G = Matrix3::Zero();   ///< [kg m^2] rigid-body inertia about the CG
-  Vector6 added_mass = Vector6::Zero();  ///< Fossen's X_udot..N_rdot (usually <= 0); M_A = -diag
+  Vector6 added_mass = Vector6::Zero();  ///< Fossen's X_udot..N_rdot (usually <= 0), M_A's diagonal
+  /// The off-diagonal added-mass derivatives (Fossen 2021, eq. 6.42: e.g. Y_rdot = N_vdot),
+  /// symmetric with a zero diagonal: M_A = -(diag(added_mass) + added_mass_off_diagonal).
+  Matrix6 added_mass_off_diagonal = Matrix6::Zero();
   Vector6 linear_damping = Vector6::Zero();     ///< X_u..N_r (<= 0): D_l nu = -diag(.) nu
   Vector6 quadratic_damping = Vector6::Zero();  ///< X_uu..N_rr (<= 0): -diag(.) nu|nu|
   double weight = 0.0;                          ///< [N] W = m g
@@ -33,9 +36,10 @@ struct VehicleParams {
 };
 
 /// Throws std::invalid_argument naming the field when the parameters are not physical:
-/// negative or non-finite mass, inertia not symmetric positive definite, M not positive
-/// definite, non-finite values, bad thrusters (zero or non-finite direction, min > max,
-/// duplicate names, more than kMaxThrusters, nothing actuated).
+/// negative or non-finite mass, inertia not symmetric positive definite, the off-diagonal
+/// added mass not symmetric or with a diagonal, M not positive definite, non-finite values, bad
+/// thrusters (zero or non-finite direction, min > max, a time constant < 0, a rate limit <= 0,
+/// a dead band < 0, duplicate names, more than kMaxThrusters, nothing actuated).
 void ValidateVehicleParams(const VehicleParams& p);
 
 /// Rigid-body mass matrix about the body origin with the CG offset (Fossen 2021, eq. 3.44).

@@ -19,8 +19,10 @@ struct Metrics {
   double max_abs_e_psi_deg = 0.0;                                        ///< [deg] peak yaw error
   double max_abs_phi_deg = 0.0;                                          ///< [deg] peak roll
   double max_abs_theta_deg = 0.0;                                        ///< [deg] peak pitch
-  double max_thruster_force_N = 0.0;  ///< [N] peak |u_k| over the applied controls
-  double thrust_effort_N2s = 0.0;     ///< [N^2 s] sum over steps of dt * sum_k u_k^2
+  /// [N] peak |F_k| of the forces the thrusters exerted (Sample::force; the commands unless
+  /// the thrusters have a response or a fault)
+  double max_thruster_force_N = 0.0;
+  double thrust_effort_N2s = 0.0;  ///< [N^2 s] sum over steps of dt * sum_k F_k^2
   double final_e_x_m = 0.0, final_e_y_m = 0.0, final_e_z_m = 0.0;  ///< [m] at the last sample
   double final_e_psi_deg = 0.0;                                    ///< [deg]
   double from_s = 0.0;  ///< [s] peaks, RMS and effort count the samples with t >= from_s

@@ -19,4 +19,11 @@ inline Vector12 PlantRk4Step(const VehicleModel& model, const Vector12& x, const
   return PlantRk4Step(model, x, EulerTrig(x.segment<3>(3)), tau, current_ned, h);
 }
 
+/// The same step for a wrench that varies over the step, given at the instants the stages
+/// evaluate: tau_start at t (k1), tau_mid at t + h/2 (k2, k3), tau_end at t + h (k4). With the
+/// three equal it is the step above, bit for bit.
+Vector12 PlantRk4Step(const VehicleModel& model, const Vector12& x, const EulerTrig& c,
+                      const Vector6& tau_start, const Vector6& tau_mid, const Vector6& tau_end,
+                      const Vector3& current_ned, double h) noexcept;
+
 }  // namespace handy

@@ -4,21 +4,29 @@
 // value, the Euler-angle singularity, a diverging state) stops the run with a status and a
 // message saying what and when. Step() and Run() neither allocate (once the recorder is
 // reserved) nor throw.
+//
+// Beyond the perfect world (all off by default, and then every run is what it was without
+// them, bit for bit): the plant's own vehicle apart from the controller's model, the thrusters'
+// response and failures (sim/plant.h), sensor noise and delay (sim/sensors.h), and a control
+// period of several plant steps (control_every), over which the controller's output is held.
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "handy/control/controller.h"
 #include "handy/model/vehicle_model.h"
+#include "handy/sim/plant.h"
+#include "handy/sim/sensors.h"
 #include "handy/trajectory/trajectory.h"
 
 namespace handy {
 
 struct SimulationConfig {
-  double dt = 0.01;                       ///< [s]
+  double dt = 0.01;                       ///< [s] the plant's step
   double duration = 0.0;                  ///< [s] <= 0: the trajectory's own duration
   Vector3 current_ned = Vector3::Zero();  ///< [m/s] constant current (NED)
   Vector6 eta0 = Vector6::Zero();         ///< initial pose of the body origin
@@ -32,6 +40,17 @@ struct SimulationConfig {
   /// Most steps a run may take (ceil(duration / dt)); more is a ConfigError at simulation.dt
   /// before anything runs (dt = 1e-300 would otherwise overflow the step count).
   long max_steps = 1000000000;
+  /// The controller runs every `control_every` plant steps (>= 1) and its output is held in
+  /// between; its integral state advances by control_every * dt.
+  int control_every = 1;
+  /// What the controller is given instead of the true state (noise, delay in control periods).
+  SensorConfig sensors;
+  /// Thrusters failed at a time, known to the plant only.
+  std::vector<ThrusterFault> faults;
+  /// The plant's own vehicle; null: the plant is the `model` given to the Simulator, the
+  /// controller's (which then applies the controller's wrench B u while the thrusters exert their
+  /// commands, as before the plant could differ).
+  std::shared_ptr<const VehicleModel> plant;
 };
 
 /// kInterrupted: Run's stop flag was set (SIGINT/SIGTERM, handy/io/interrupt.h), the run stopped
@@ -48,17 +67,24 @@ enum class SimulationStatus {
 /// One logged instant.
 struct Sample {
   double t = 0.0;
-  Vector6 eta, nu;        ///< state at t
+  Vector6 eta, nu;        ///< true state at t
   Reference ref;          ///< reference at t
-  Vector6 eta_E;          ///< pose of E at t (eq. 5): position of E in NED, the attitude
-  Vector6 error;          ///< eta_d - eta_E, angles wrapped, not masked
-  ControlOutput control;  ///< control computed at t (held over [t, t+dt))
+  Vector6 eta_E;          ///< pose of E at t (eq. 5) of the true state: position of E in NED
+  Vector6 error;          ///< eta_d - eta_E of the true state, angles wrapped, not masked
+  ControlOutput control;  ///< the controller's output held over [t, t+dt) (u: the commands)
+  ThrustVector force;     ///< [N] the forces the plant's thrusters exert at t
+  /// What the controller was given, held with its output (sensing on; zero otherwise).
+  Vector6 eta_measured = Vector6::Zero(), nu_measured = Vector6::Zero();
 };
 
 class Simulator {
  public:
-  /// Throws ConfigError keyed by SimulationConfig's field ("dt", "eta0", "nu0", ...) on a bad
-  /// configuration (dt <= 0, non-finite initial state, pitch beyond the Euler limit, ...).
+  /// `model` is the controller's vehicle and the plant's unless config.plant gives the plant
+  /// its own (the controller keeps its model either way; model must outlive the Simulator).
+  /// Throws ConfigError keyed by SimulationConfig's field ("dt", "eta0", "nu0", "control_every",
+  /// "sensors.noise.eta[i]", "faults[i].thruster", ...) on a bad configuration (dt <= 0,
+  /// non-finite initial state, pitch beyond the Euler limit, control_every < 1, a bad fault, a
+  /// negative sigma, ...).
   Simulator(const VehicleModel& model, Controller& controller, const Trajectory& trajectory,
             const SimulationConfig& config);
 
@@ -66,9 +92,10 @@ class Simulator {
   long num_steps() const noexcept { return num_steps_; }
   double duration() const noexcept { return duration_; }
 
-  /// Resets state and controller to the initial conditions.
+  /// Resets state, thrusters, sensors and controller to the initial conditions.
   void Reset() noexcept;
-  /// One step: control at t_k, RK4 over [t_k, t_k + dt]. Fills *sample with the values at t_k.
+  /// One plant step: the controller at t_k (every control_every steps, else its output held),
+  /// RK4 over [t_k, t_k + dt]. Fills *sample with the values at t_k.
   SimulationStatus Step(Sample* sample) noexcept;
   /// Runs to the end. If `log` is non-null it receives num_steps()+1 samples (the last one is
   /// the final state, with the control evaluated there but not applied); reserve it first to
@@ -82,22 +109,33 @@ class Simulator {
   /// [m] The point whose errors Sample::error holds (the config's, else the controller's).
   const Vector3& tracking_point() const noexcept { return tracking_point_; }
   long step_index() const noexcept { return k_; }
-  const Vector12& state() const noexcept { return x_; }
+  const Vector12& state() const noexcept { return plant_.state(); }
+  const Plant& plant() const noexcept { return plant_; }
+  /// The controller is not given the true state (noise or delay).
+  bool sensing() const noexcept { return sensing_; }
   /// What went wrong, when the status is not kRunning/kFinished (e.g. "t = 12.340 s: w is nan").
   const std::string& message() const noexcept { return message_; }
 
  private:
+  /// Samples (through the sensors when sensing) and runs the controller at t_k into
+  /// s->control; false (message set) on a non-finite thrust.
+  bool Control(const EulerTrig& c, Sample* s, double dt) noexcept;
   SimulationStatus Check(double t) noexcept;
 
-  const VehicleModel& model_;
   Controller& controller_;
   const Trajectory& trajectory_;
   SimulationConfig config_;
+  Plant plant_;
+  Sensors sensors_;
+  bool sensing_ = false;
   double duration_ = 0.0;
   long num_steps_ = 0;
   long k_ = 0;
   double t_ = 0.0;
-  Vector12 x_ = Vector12::Zero();
+  double control_dt_ = 0.0;  // [s] the control period, control_every * dt
+  int until_control_ = 0;    // plant steps before the controller runs again
+  ControlOutput held_;       // the output held between control instants (control_every > 1)
+  Measurement measured_;     // what the controller was given last
   Vector3 tracking_point_ = Vector3::Zero();
   std::string message_;
 };

@@ -1,0 +1,59 @@
+#include "handy/sim/sensors.h"
+
+#include <cmath>
+#include <string>
+
+#include "handy/common/error.h"
+
+namespace handy {
+namespace {
+
+void CheckSigmas(const Vector6& sigma, const char* key) {
+  for (int i = 0; i < 6; ++i) {
+    if (!(sigma(i) >= 0.0) || !std::isfinite(sigma(i))) {
+      throw ConfigError(
+          std::string(key) + "[" + std::to_string(i) + "]",
+          "expected a finite standard deviation >= 0, got " + std::to_string(sigma(i)));
+    }
+  }
+}
+
+}  // namespace
+
+Sensors::Sensors(const SensorConfig& config) : config_(config) {
+  CheckSigmas(config_.eta_sigma, "sensors.noise.eta");
+  CheckSigmas(config_.nu_sigma, "sensors.noise.nu");
+  if (config_.delay < 0) {
+    throw ConfigError("sensors.delay", "expected a whole number of control periods >= 0, got " +
+                                           std::to_string(config_.delay));
+  }
+  line_.resize(static_cast<size_t>(config_.delay) + 1);
+  Reset();
+}
+
+void Sensors::Reset() noexcept {
+  generator_.seed(config_.seed);
+  normal_.reset();
+  head_ = 0;
+  taken_ = 0;
+}
+
+const Measurement& Sensors::Measure(const Vector6& eta, const Vector6& nu) noexcept {
+  Measurement& m = line_[head_];
+  m.eta = eta;
+  m.nu = nu;
+  // Only the DOFs with noise draw a number, in the order x, y, z, phi, theta, psi, u, ..., r.
+  for (int i = 0; i < 6; ++i) {
+    if (config_.eta_sigma(i) != 0.0) m.eta(i) += config_.eta_sigma(i) * normal_(generator_);
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (config_.nu_sigma(i) != 0.0) m.nu(i) += config_.nu_sigma(i) * normal_(generator_);
+  }
+  head_ = head_ + 1 == line_.size() ? 0 : head_ + 1;
+  ++taken_;
+  // The ring holds the last delay + 1 measurements; head_ is now the oldest, taken `delay`
+  // control instants before this one. Until the ring is full the first one stays at index 0.
+  return taken_ <= config_.delay ? line_[0] : line_[head_];
+}
+
+}  // namespace handy
