@@ -7,6 +7,8 @@
 // count (callgrind), cause not found.
 #include <benchmark/benchmark.h>
 
+#include <memory>
+
 #include "handy/control/handy_controller.h"
 #include "handy/sim/plant_step.h"
 #include "handy/sim/simulator.h"
@@ -111,6 +113,42 @@ void BM_ClosedLoopStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ClosedLoopStep)->Arg(1)->Arg(2)->ArgName("solution")->MinWarmUpTime(0.5);
+
+// The closed-loop step with the plant's effects: range 0 nominal (as BM_ClosedLoopStep), 1
+// every thruster with a lag of 0.1 s, 2 noise on every DOF of eta and nu, 3 both (the issue's
+// bound: at most 1.3x the nominal step of the same run). H_p.
+void BM_ClosedLoopStepWithPlantEffects(benchmark::State& state) {
+  VehicleParams vp = testing::RsmParams();
+  const bool lag = (state.range(0) & 1) != 0, noise = (state.range(0) & 2) != 0;
+  if (lag)
+    for (Thruster& t : vp.thrusters) t.time_constant = 0.1;
+  auto model = std::make_shared<const VehicleModel>(vp);
+  const auto params = PaperParams(1);
+  HandyController ctl(model, params);
+  auto traj = MakeSeabedScan({});
+  SimulationConfig sc = PaperStart(params);
+  if (noise) {
+    sc.sensors.eta_sigma << 0.01, 0.01, 0.01, 0.002, 0.002, 0.002;
+    sc.sensors.nu_sigma << 0.005, 0.005, 0.005, 0.001, 0.001, 0.001;
+  }
+  Simulator sim(*model, ctl, *traj, sc);
+  Sample s;
+  for (auto _ : state) {
+    if (sim.Step(&s) != SimulationStatus::kRunning) {
+      state.PauseTiming();
+      sim.Reset();
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_ClosedLoopStepWithPlantEffects)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->ArgName("effects")
+    ->MinWarmUpTime(0.5);
 
 // The whole paper task with `scan`'s junctions, the solution from the benchmark's argument.
 void RunPaperTask(benchmark::State& state, const SeabedScanParams& scan) {

@@ -45,7 +45,7 @@ Matrix6 CoriolisMatrix(const Matrix6& M, const Vector6& nu) {
   return C;
 }
 
-void ValidateVehicleParams(const VehicleParams& p) {
+void ValidateVehicleParams(const VehicleParams& p, VehicleRole role) {
   if (!std::isfinite(p.mass) || !(p.mass > 0.0)) {
     throw ConfigError("mass", fmt::format("expected a positive finite mass [kg], got {}", p.mass));
   }
@@ -98,9 +98,8 @@ void ValidateVehicleParams(const VehicleParams& p) {
     throw ConfigError("weight", "expected a finite weight >= 0 [N]");
   if (!std::isfinite(p.buoyancy) || !(p.buoyancy >= 0.0))
     throw ConfigError("buoyancy", "expected a finite buoyancy >= 0 [N]");
-  const Matrix6 M =
-      RigidBodyMassMatrix(p.mass, p.r_G, p.inertia_G) - Matrix6(p.added_mass.asDiagonal()) -
-      p.added_mass_off_diagonal;
+  const Matrix6 M = RigidBodyMassMatrix(p.mass, p.r_G, p.inertia_G) -
+                    Matrix6(p.added_mass.asDiagonal()) - p.added_mass_off_diagonal;
   if (!M.allFinite()) {
     throw ConfigError("mass",
                       "the mass matrix M = M_RB + M_A overflows (its entries are not finite: "
@@ -150,15 +149,16 @@ void ValidateVehicleParams(const VehicleParams& p) {
     }
   }
   ValidateThrusterResponse(p.thrusters);
-  if (ActuatedDofs(ConfigurationMatrix(p.thrusters)).sum() == 0.0) {
+  if (role == VehicleRole::kController &&
+      ActuatedDofs(ConfigurationMatrix(p.thrusters)).sum() == 0.0) {
     throw ConfigError("thrusters",
                       "the thrusters actuate no DOF independently (every unit wrench "
                       "is outside the range of B)");
   }
 }
 
-VehicleModel::VehicleModel(VehicleParams params) : params_(std::move(params)) {
-  ValidateVehicleParams(params_);
+VehicleModel::VehicleModel(VehicleParams params, VehicleRole role) : params_(std::move(params)) {
+  ValidateVehicleParams(params_, role);
   M_RB_ = RigidBodyMassMatrix(params_.mass, params_.r_G, params_.inertia_G);
   M_A_ = -Matrix6(params_.added_mass.asDiagonal());
   if (!params_.added_mass_off_diagonal.isZero(0.0)) M_A_ -= params_.added_mass_off_diagonal;

@@ -370,6 +370,103 @@ TEST(ValidateVehicleParams, NaNFailsEveryCheck) {
   EXPECT_NE(key_of(p).find("name"), std::string::npos);  // two empty names are duplicates too
 }
 
+// A full added-mass matrix: the off-diagonal derivatives (e.g. Y_rdot = N_vdot, Fossen 2021,
+// eq. 6.42) enter M_A, hence M, C_A (Thm 3.2) and the energy; without them M_A is -diag exactly.
+Matrix6 SwayYawCoupling(double Y_rdot, double Z_qdot) {
+  Matrix6 A = Matrix6::Zero();
+  A(1, 5) = A(5, 1) = Y_rdot;  // Y_rdot = N_vdot
+  A(2, 4) = A(4, 2) = Z_qdot;  // Z_qdot = M_wdot
+  return A;
+}
+
+TEST(VehicleModel, OffDiagonalAddedMassEntersMAndTheCoriolisTerm) {
+  VehicleParams p = RsmParams();
+  p.added_mass_off_diagonal = SwayYawCoupling(-0.8, 0.5);
+  const VehicleModel model(p);
+  Matrix6 M_A = Matrix6((-p.added_mass).asDiagonal());
+  M_A(1, 5) = M_A(5, 1) = 0.8;
+  M_A(2, 4) = M_A(4, 2) = -0.5;
+  EXPECT_EQ(model.M_A(), M_A);
+  EXPECT_EQ(model.M(), model.M_RB() + M_A);
+  EXPECT_LT((model.M_inv() * model.M() - Matrix6::Identity()).norm(), 1e-12);
+  // C_A from the full M_A: the Coriolis force is Fossen's parametrisation of M_RB + M_A, and
+  // it does no work.
+  Rng rng(31);
+  for (int n = 0; n < 200; ++n) {
+    const Vector6 nu = rng.Vec6(-1.0, 1.0);
+    EXPECT_LT(
+        (model.Coriolis(nu) - CoriolisForce(model.M_RB(), nu) - CoriolisForce(M_A, nu)).norm(),
+        1e-12);
+    EXPECT_NEAR(nu.dot(model.Coriolis(nu)), 0.0, 1e-12);
+  }
+  // And the acceleration uses that M: M nu_dot = tau - C nu - D nu - g.
+  const Vector6 eta = rng.Pose(), nu = rng.Vec6(-0.5, 0.5), tau = rng.Vec6(-5.0, 5.0);
+  const Vector6 nu_dot = model.Acceleration(eta, nu, tau, Vector3::Zero());
+  EXPECT_LT(
+      (model.M() * nu_dot - (tau - model.Coriolis(nu) - model.Damping(nu) - model.Restoring(eta)))
+          .norm(),
+      1e-10);
+  // A zero off-diagonal part is the diagonal model, bit for bit.
+  const auto rsm = testing::RsmModel();
+  VehicleParams zero = RsmParams();
+  zero.added_mass_off_diagonal.setZero();
+  const VehicleModel diagonal(zero);
+  EXPECT_EQ(diagonal.M_A(), rsm->M_A());
+  EXPECT_EQ(diagonal.M_inv(), rsm->M_inv());
+  EXPECT_EQ(diagonal.Acceleration(eta, nu, tau, Vector3::Zero()),
+            rsm->Acceleration(eta, nu, tau, Vector3::Zero()));
+}
+
+TEST(VehicleModel, EnergyConservedWithOffDiagonalAddedMass) {
+  // As EnergyConservedWithoutDamping, with sway-yaw and heave-pitch coupling: E = 1/2 nuᵀ M nu
+  // + V is conserved only if M, C_A and the inverse all use the same full M_A.
+  VehicleParams p = NeutrallyBuoyant();
+  p.quadratic_damping.setZero();
+  p.added_mass_off_diagonal = SwayYawCoupling(-0.8, 0.5);
+  const VehicleModel model(p);
+  Rng rng(32);
+  const double dt = 0.01;
+  for (int trial = 0; trial < 3; ++trial) {
+    Vector12 x = Vector12::Zero();
+    x(2) = 2.0;
+    x.tail<6>() = rng.Vec6(-0.3, 0.3);
+    const double kinetic0 = 0.5 * x.tail<6>().dot(model.M() * x.tail<6>());
+    const double E0 = model.Energy(x.head<6>(), x.tail<6>());
+    const auto f = [&](double, const Vector12& s) {
+      return model.StateDerivative(s, Vector6::Zero(), Vector3::Zero());
+    };
+    double drift = 0.0;
+    for (int k = 0; k < 3000; ++k) {
+      x = Rk4Step(f, k * dt, x, dt);
+      drift = std::max(drift, std::abs(model.Energy(x.head<6>(), x.tail<6>()) - E0));
+    }
+    EXPECT_LT(drift, 1e-6 * kinetic0) << "trial " << trial;
+  }
+}
+
+TEST(ValidateVehicleParams, OffDiagonalAddedMassMustBeSymmetricWithoutDiagonal) {
+  auto key_of = [](const VehicleParams& p) -> std::string {
+    try {
+      ValidateVehicleParams(p);
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return "";
+  };
+  VehicleParams p = RsmParams();
+  p.added_mass_off_diagonal = SwayYawCoupling(-0.8, 0.5);
+  EXPECT_EQ(key_of(p), "");
+  p.added_mass_off_diagonal(1, 5) = -0.7;  // Y_rdot != N_vdot
+  EXPECT_EQ(key_of(p), "added_mass");
+  p.added_mass_off_diagonal = SwayYawCoupling(-0.8, 0.5);
+  p.added_mass_off_diagonal(3, 3) = -0.1;  // the diagonal is added_mass's
+  EXPECT_EQ(key_of(p), "added_mass");
+  p.added_mass_off_diagonal = SwayYawCoupling(-50.0, 0.0);  // M no longer positive definite
+  EXPECT_EQ(key_of(p), "added_mass");
+  p.added_mass_off_diagonal = SwayYawCoupling(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  EXPECT_EQ(key_of(p), "added_mass");
+}
+
 TEST(ValidateVehicleParams, SmallValuesAreQuotedAsGivenNotRoundedToZero) {
   // fmt's shortest form: std::to_string would print -1e-09 as "-0.000000".
   auto message_of = [](const VehicleParams& p) -> std::string {

@@ -35,12 +35,18 @@ struct VehicleParams {
   std::vector<Thruster> thrusters;
 };
 
+/// What a vehicle is built for. A controller's vehicle needs a DOF its thrusters actuate
+/// independently (h_OB of the paper's Algorithm 1); a plant's thrusters may be any layout (a
+/// tilted thruster couples DOFs), so the plant's vehicle skips that check.
+enum class VehicleRole { kController, kPlant };
+
 /// Throws std::invalid_argument naming the field when the parameters are not physical:
 /// negative or non-finite mass, inertia not symmetric positive definite, the off-diagonal
 /// added mass not symmetric or with a diagonal, M not positive definite, non-finite values, bad
 /// thrusters (zero or non-finite direction, min > max, a time constant < 0, a rate limit <= 0,
-/// a dead band < 0, duplicate names, more than kMaxThrusters, nothing actuated).
-void ValidateVehicleParams(const VehicleParams& p);
+/// a dead band < 0, duplicate names, more than kMaxThrusters, nothing actuated independently
+/// (VehicleRole::kController only).
+void ValidateVehicleParams(const VehicleParams& p, VehicleRole role = VehicleRole::kController);
 
 /// Rigid-body mass matrix about the body origin with the CG offset (Fossen 2021, eq. 3.44).
 Matrix6 RigidBodyMassMatrix(double mass, const Vector3& r_G, const Matrix3& inertia_G);
@@ -66,7 +72,7 @@ class VehicleModel {
  public:
   VehicleModel() = default;
   /// Validates (throws std::invalid_argument) and builds the matrices.
-  explicit VehicleModel(VehicleParams params);
+  explicit VehicleModel(VehicleParams params, VehicleRole role = VehicleRole::kController);
 
   const VehicleParams& params() const noexcept { return params_; }
   const Matrix6& M_RB() const noexcept { return M_RB_; }
