@@ -45,6 +45,14 @@ VehicleParams NeutrallyBuoyant() {
   return p;
 }
 
+/// Off-diagonal added mass: sway-yaw and heave-pitch coupling (symmetric, zero diagonal).
+Matrix6 SwayYawCoupling(double Y_rdot, double Z_qdot) {
+  Matrix6 A = Matrix6::Zero();
+  A(1, 5) = A(5, 1) = Y_rdot;  // Y_rdot = N_vdot
+  A(2, 4) = A(4, 2) = Z_qdot;  // Z_qdot = M_wdot
+  return A;
+}
+
 TEST(VehicleModel, MassMatrixSymmetricPositiveDefinite) {
   const auto model = testing::RsmModel();
   const Matrix6& M = model->M();
@@ -269,44 +277,46 @@ TEST(VehicleModel, DriftingWithTheCurrentFeelsNoForce) {
 TEST(VehicleModel, CurrentEntersThroughTheRateOfTheRelativeVelocity) {
   Rng rng(30);
   const double kH = 1e-6;
-  for (const bool munk : {true, false}) {
-    VehicleParams p = RsmParams();
-    p.munk_moment = munk;
-    p.linear_damping << -1.0, -2.0, -3.0, -0.1, -0.2, -0.3;  // both damping terms in play
-    const VehicleModel model(p);
-    double smallest_rotation_term = 1e300;
-    for (int trial = 0; trial < 50; ++trial) {
-      Vector6 eta = rng.Pose();
-      eta(3) = rng.Uniform(-0.5, 0.5);
-      eta(4) = rng.Uniform(-0.5, 0.5);
-      Vector6 nu = rng.Vec6(-0.5, 0.5);
-      nu.tail<3>() = rng.Vec3(-0.5, 0.5);  // rotating
-      const Vector3 vc = rng.Vec3(-0.5, 0.5);
-      const Vector6 tau = rng.Vec6(-10.0, 10.0);
-      const Vector6 nu_dot = model.Acceleration(eta, nu, tau, vc);
-      const Vector6 eta_dot = KinematicMatrix(eta) * nu;
-      const auto relative = [&](double h) {
-        Vector6 nu_r = nu + h * nu_dot;
-        nu_r.head<3>() -=
-            RotationBodyToNed(EulerTrig((eta + h * eta_dot).tail<3>())).transpose() * vc;
-        return nu_r;
-      };
-      const Vector6 nu_r = relative(0.0);
-      const Vector6 nu_r_dot = (relative(kH) - relative(-kH)) / (2.0 * kH);
-      Vector6 C_A_nu_r = CoriolisMatrix(model.M_A(), nu_r) * nu_r;
-      if (!munk) C_A_nu_r.tail<3>() -= nu_r.head<3>().cross((model.M_A() * nu_r).head<3>());
-      const Vector6 D_nu_r = -(p.linear_damping.array() * nu_r.array() +
-                               p.quadratic_damping.array() * nu_r.array() * nu_r.array().abs())
-                                  .matrix();
-      const Vector6 lhs = model.M_RB() * nu_dot + CoriolisMatrix(model.M_RB(), nu) * nu +
-                          model.M_A() * nu_r_dot + C_A_nu_r + D_nu_r + model.Restoring(eta);
-      EXPECT_LT((lhs - tau).norm(), 1e-7) << "munk " << munk << " trial " << trial;
-      // The rotation of the current in the body frame matters here: M_A (nu_r_dot - nu_dot).
-      smallest_rotation_term =
-          std::min(smallest_rotation_term, (model.M_A() * (nu_r_dot - nu_dot)).norm());
+  for (const bool munk : {true, false})
+    for (const bool coupled : {false, true}) {  // with off-diagonal added mass too
+      VehicleParams p = RsmParams();
+      p.munk_moment = munk;
+      if (coupled) p.added_mass_off_diagonal = SwayYawCoupling(-0.8, 0.5);
+      p.linear_damping << -1.0, -2.0, -3.0, -0.1, -0.2, -0.3;  // both damping terms in play
+      const VehicleModel model(p);
+      double smallest_rotation_term = 1e300;
+      for (int trial = 0; trial < 50; ++trial) {
+        Vector6 eta = rng.Pose();
+        eta(3) = rng.Uniform(-0.5, 0.5);
+        eta(4) = rng.Uniform(-0.5, 0.5);
+        Vector6 nu = rng.Vec6(-0.5, 0.5);
+        nu.tail<3>() = rng.Vec3(-0.5, 0.5);  // rotating
+        const Vector3 vc = rng.Vec3(-0.5, 0.5);
+        const Vector6 tau = rng.Vec6(-10.0, 10.0);
+        const Vector6 nu_dot = model.Acceleration(eta, nu, tau, vc);
+        const Vector6 eta_dot = KinematicMatrix(eta) * nu;
+        const auto relative = [&](double h) {
+          Vector6 nu_r = nu + h * nu_dot;
+          nu_r.head<3>() -=
+              RotationBodyToNed(EulerTrig((eta + h * eta_dot).tail<3>())).transpose() * vc;
+          return nu_r;
+        };
+        const Vector6 nu_r = relative(0.0);
+        const Vector6 nu_r_dot = (relative(kH) - relative(-kH)) / (2.0 * kH);
+        Vector6 C_A_nu_r = CoriolisMatrix(model.M_A(), nu_r) * nu_r;
+        if (!munk) C_A_nu_r.tail<3>() -= nu_r.head<3>().cross((model.M_A() * nu_r).head<3>());
+        const Vector6 D_nu_r = -(p.linear_damping.array() * nu_r.array() +
+                                 p.quadratic_damping.array() * nu_r.array() * nu_r.array().abs())
+                                    .matrix();
+        const Vector6 lhs = model.M_RB() * nu_dot + CoriolisMatrix(model.M_RB(), nu) * nu +
+                            model.M_A() * nu_r_dot + C_A_nu_r + D_nu_r + model.Restoring(eta);
+        EXPECT_LT((lhs - tau).norm(), 1e-7) << "munk " << munk << " trial " << trial;
+        // The rotation of the current in the body frame matters here: M_A (nu_r_dot - nu_dot).
+        smallest_rotation_term =
+            std::min(smallest_rotation_term, (model.M_A() * (nu_r_dot - nu_dot)).norm());
+      }
+      EXPECT_GT(smallest_rotation_term, 1e-3);
     }
-    EXPECT_GT(smallest_rotation_term, 1e-3);
-  }
 }
 
 TEST(VehicleModel, CurrentBranchIsContinuousAtZeroCurrent) {
@@ -372,12 +382,6 @@ TEST(ValidateVehicleParams, NaNFailsEveryCheck) {
 
 // A full added-mass matrix: the off-diagonal derivatives (e.g. Y_rdot = N_vdot, Fossen 2021,
 // eq. 6.42) enter M_A, hence M, C_A (Thm 3.2) and the energy; without them M_A is -diag exactly.
-Matrix6 SwayYawCoupling(double Y_rdot, double Z_qdot) {
-  Matrix6 A = Matrix6::Zero();
-  A(1, 5) = A(5, 1) = Y_rdot;  // Y_rdot = N_vdot
-  A(2, 4) = A(4, 2) = Z_qdot;  // Z_qdot = M_wdot
-  return A;
-}
 
 TEST(VehicleModel, OffDiagonalAddedMassEntersMAndTheCoriolisTerm) {
   VehicleParams p = RsmParams();
