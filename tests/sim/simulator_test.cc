@@ -18,6 +18,7 @@
 #include "handy/common/error.h"
 #include "handy/control/handy_controller.h"
 #include "handy/guidance/kinematic_guidance.h"
+#include "handy/model/perturbation.h"
 #include "testing/fixtures.h"
 #include "testing/paper_task.h"
 
@@ -405,6 +406,39 @@ TEST(Simulator, APlantOfTheSameVehicleReproducesTheNominalRunBitForBit) {
   const std::vector<Sample> perturbed = RunPaperStart(apart, 20.0);
   EXPECT_NE(perturbed.back().eta, nominal.back().eta);
   EXPECT_EQ(perturbed[0].control.u, nominal[0].control.u);  // same model, same first command
+}
+
+TEST(Simulator, APerturbedPlantChangesOnlyThePlant) {
+  const auto model = testing::RsmModel();
+  const auto scan = testing::PaperScan();
+  HandyController controller(model, testing::PaperControllerParams(testing::RollCompensation()));
+  VehiclePerturbation d;
+  d.mass = 1.02;  // the weight with it: 2 % heavier than neutral
+  d.inertia = 1.1;
+  d.quadratic_damping.setConstant(0.8);
+  d.extra_linear_damping << -2.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+  SimulationConfig sc = testing::PaperStart(Vector3(0.0, 0.05, 2.0));
+  sc.duration = 5.0;
+  sc.plant =
+      std::make_shared<const VehicleModel>(Perturb(testing::RsmParams(), d), VehicleRole::kPlant);
+  Simulator sim(*model, controller, *scan, sc);
+  ASSERT_EQ(sim.Run(nullptr), SimulationStatus::kFinished) << sim.message();
+  // The plant moved with the perturbed vehicle, the controller kept the scenario's.
+  EXPECT_EQ(&sim.plant().model(), sc.plant.get());
+  EXPECT_EQ(&controller.model(), model.get());
+  EXPECT_EQ(controller.model().params().mass, testing::RsmParams().mass);
+  EXPECT_EQ(controller.model().M(), VehicleModel(testing::RsmParams()).M());
+  EXPECT_EQ(sim.plant().model().params().mass, testing::RsmParams().mass * 1.02);
+  EXPECT_NE(sim.plant().model().M(), controller.model().M());
+  EXPECT_EQ(sim.plant().model().params().linear_damping(0), -2.0);
+  EXPECT_EQ(controller.model().params().linear_damping(0), 0.0);
+  EXPECT_EQ(controller.model().params().quadratic_damping, testing::RsmParams().quadratic_damping);
+  // And the run is not the nominal one.
+  SimulationConfig nominal = sc;
+  nominal.plant = nullptr;
+  Simulator reference(*model, controller, *scan, nominal);
+  ASSERT_EQ(reference.Run(nullptr), SimulationStatus::kFinished) << reference.message();
+  EXPECT_GT((reference.state() - sim.state()).norm(), 1e-3);
 }
 
 TEST(Simulator, ControlEveryBelowOneIsAConfigError) {
