@@ -9,12 +9,30 @@
 #include "handy/common/error.h"
 #include "handy/common/field.h"
 #include "handy/guidance/kinematic_guidance.h"
+#include "handy/kinematics/kinematics.h"
 
 namespace handy {
 namespace {
 constexpr const char* kStateNames[12] = {"x", "y", "z", "phi", "theta", "psi",
                                          "u", "v", "w", "p",   "q",     "r"};
+
+/// The controller on the measurement m. Without a delay the measured attitude is the true one
+/// eta2 plus its noise d, and the trig of eta2 + d comes from the true one's c by the
+/// angle-addition formulas (ShiftedEulerTrig, kinematics.h) instead of three more sincos; with a
+/// delay the controller computes it from the angles it is given.
+void ControlOnMeasurement(Controller& controller, const Measurement& m, int delay,
+                          const EulerTrig& c, const Vector6& eta, ControlInput* in, double dt,
+                          ControlOutput* out) noexcept {
+  in->eta = m.eta;
+  in->nu = m.nu;
+  if (delay != 0) return controller.Step(*in, dt, out);
+  const Vector3 eta2 = eta.tail<3>();
+  const EulerTrig trig = ShiftedEulerTrig(c, eta2, Vector3(m.eta.tail<3>() - eta2));
+  in->trig = &trig;
+  controller.Step(*in, dt, out);
 }
+
+}  // namespace
 
 Simulator::Simulator(const VehicleModel& model, Controller& controller,
                      const Trajectory& trajectory, const SimulationConfig& config)
@@ -128,16 +146,16 @@ inline bool Simulator::Control(const EulerTrig& c, Sample* s, double dt) noexcep
   ControlInput in;
   in.t = t_;
   in.ref = s->ref;
-  if (sensing_) {  // the controller gets the measurement, delayed, and computes its own trig
+  if (sensing_) {  // the controller gets the measurement, delayed
     measured_ = sensors_.Measure(s->eta, s->nu);
-    in.eta = measured_.eta;
-    in.nu = measured_.nu;
+    ControlOnMeasurement(controller_, measured_, config_.sensors.delay, c, s->eta, &in, dt,
+                         &s->control);
   } else {
     in.eta = s->eta;
     in.nu = s->nu;
     in.trig = &c;  // shared with the logged error and RK4
+    controller_.Step(in, dt, &s->control);
   }
-  controller_.Step(in, dt, &s->control);
   for (Eigen::Index i = 0; i < s->control.u.size(); ++i) {
     if (!std::isfinite(s->control.u(i))) {
       char buf[128];

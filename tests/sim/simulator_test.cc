@@ -393,6 +393,35 @@ TEST(Simulator, NoiseSameSeedSameRunDifferentSeedsDiffer) {
   EXPECT_LT((a[10].eta - a[10].eta_measured).cwiseAbs().maxCoeff(), 0.02);
 }
 
+// The controller acts on the measurement: a second controller fed the logged measurements
+// (and computing its own trig from them) gives the same commands; without a delay the
+// simulator hands over the measured attitude's trig from the true one's (ShiftedEulerTrig).
+TEST(Simulator, TheControllerActsOnTheMeasurement) {
+  for (int delay : {0, 2}) {
+    SCOPED_TRACE("delay " + std::to_string(delay));
+    SimulationConfig sc = testing::PaperStart(Vector3(0.0, 0.05, 2.0));
+    sc.sensors.eta_sigma << 0.01, 0.01, 0.01, 0.01, 0.01, 0.01;
+    sc.sensors.nu_sigma << 0.005, 0.005, 0.005, 0.002, 0.002, 0.002;
+    sc.sensors.delay = delay;
+    const std::vector<Sample> log = RunPaperStart(sc, 3.0);
+    const auto model = testing::RsmModel();
+    const auto scan = testing::PaperScan();
+    HandyController probe(model, testing::PaperControllerParams(testing::RollCompensation()));
+    ControlOutput out;
+    double worst = 0.0;
+    for (size_t k = 0; k + 1 < log.size(); ++k) {
+      const ControlInput in{log[k].t, log[k].eta_measured, log[k].nu_measured, log[k].ref};
+      probe.Step(in, sc.dt, &out);
+      worst = std::max(worst, (out.u - log[k].control.u).cwiseAbs().maxCoeff());
+    }
+    if (delay == 0) {
+      EXPECT_LT(worst, 1e-9);  // the trig differs from sincos by rounding only
+    } else {
+      EXPECT_EQ(worst, 0.0);  // the controller's own trig: bit for bit
+    }
+  }
+}
+
 TEST(Simulator, APlantOfTheSameVehicleReproducesTheNominalRunBitForBit) {
   const SimulationConfig sc = testing::PaperStart(Vector3(0.0, 0.05, 2.0));
   const std::vector<Sample> nominal = RunPaperStart(sc, 20.0);
