@@ -136,6 +136,11 @@ Thruster ReadThruster(YamlReader& r) {
     throw r.Error("min", fmt::format("expected min <= max, got min = {} N, max = {} N", t.min_force,
                                      t.max_force));
   }
+  // The thruster's response to its command (actuation/thruster_dynamics.h); the defaults are
+  // an instant thruster.
+  t.time_constant = r.Number("time_constant", 0.0, {Sign::kNonNegative, "s"});
+  t.rate_limit = r.Number("rate_limit", kInf, {Sign::kPositive, "N/s", true});
+  t.dead_band = r.Number("dead_band", 0.0, {Sign::kNonNegative, "N"});
   r.Done();
   return t;
 }
@@ -274,6 +279,9 @@ YAML::Node VehicleToYaml(const VehicleSpec& v) {
     tn["direction"] = YamlList(t.direction);
     tn["min"] = YamlNumber(t.min_force);
     tn["max"] = YamlNumber(t.max_force);
+    tn["time_constant"] = YamlNumber(t.time_constant);
+    tn["rate_limit"] = YamlNumber(t.rate_limit);
+    tn["dead_band"] = YamlNumber(t.dead_band);
     thrusters.push_back(tn);
   }
   n["thrusters"] = thrusters;

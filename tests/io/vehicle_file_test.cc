@@ -42,6 +42,9 @@ void ExpectSameParams(const VehicleParams& a, const VehicleParams& b, bool exact
     EXPECT_EQ(a.thrusters[k].direction, b.thrusters[k].direction);
     EXPECT_EQ(a.thrusters[k].min_force, b.thrusters[k].min_force);
     EXPECT_EQ(a.thrusters[k].max_force, b.thrusters[k].max_force);
+    EXPECT_EQ(a.thrusters[k].time_constant, b.thrusters[k].time_constant);
+    EXPECT_EQ(a.thrusters[k].rate_limit, b.thrusters[k].rate_limit);
+    EXPECT_EQ(a.thrusters[k].dead_band, b.thrusters[k].dead_band);
   }
 }
 
@@ -58,6 +61,9 @@ TEST(VehicleFile, WrittenFormReadsBackBitForBit) {
   VehicleSpec v = LoadVehicleFile(kRsm);
   v.params.thrusters[0].direction = Vector3(0.3, 1.7, -0.2).normalized();  // not a unit axis
   v.params.thrusters[0].max_force = 12.5;
+  v.params.thrusters[1].time_constant = 0.0123;  // the response, written and read back
+  v.params.thrusters[2].rate_limit = 40.0;
+  v.params.thrusters[3].dead_band = 0.15;
   v.params.inertia_G(0, 1) = v.params.inertia_G(1, 0) = 0.01;
   TempDir dir;
   const std::string file = WriteFile(dir.path() / "v.yaml", EmitYaml(VehicleToYaml(v)));
@@ -222,7 +228,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "thrusters[1].name: duplicate thruster name 'T1'"},
         BadCase{"unknown thruster key", "thrusters[0].power", "5",
                 "thrusters[0].power: unknown key (valid keys under thrusters[0]: name, position, "
-                "direction, min, max)"},
+                "direction, min, max, time_constant, rate_limit, dead_band)"},
+        BadCase{"negative time constant", "thrusters[1].time_constant", "-0.1",
+                "thrusters[1].time_constant: expected a number >= 0 [s], got -0.1"},
+        BadCase{"infinite time constant", "thrusters[1].time_constant", ".inf",
+                "thrusters[1].time_constant: expected a number >= 0 [s], got .inf"},
+        BadCase{"zero rate limit", "thrusters[2].rate_limit", "0",
+                "thrusters[2].rate_limit: expected a number > 0 [N/s], got 0"},
+        BadCase{"negative dead band", "thrusters[3].dead_band", "-1",
+                "thrusters[3].dead_band: expected a number >= 0 [N], got -1"},
         BadCase{"min above max", "thrusters[0]",
                 "{name: T1, position: [-0.3, -0.2, 0], direction: [1, 0, 0], min: 30, max: 20}",
                 "thrusters[0].min: expected min <= max, got min = 30 N, max = 20 N"},
