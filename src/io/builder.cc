@@ -12,6 +12,8 @@
 #include "handy/guidance/handy_matrix.h"
 #include "handy/guidance/solutions.h"
 #include "handy/kinematics/kinematics.h"
+#include "handy/model/perturbation.h"
+#include "handy/sim/run_seed.h"
 
 namespace handy::io {
 namespace {
@@ -29,7 +31,63 @@ constexpr std::pair<std::string_view, std::string_view> kSimulationKeys[] = {
 std::string SimulationKey(const std::string& key) {
   for (const auto& [field, file_key] : kSimulationKeys)
     if (key == field) return std::string(file_key);
+  // The sensors' and the faults' keys are the scenario's own sections.
+  if (key.rfind("sensors.", 0) == 0 || key.rfind("faults[", 0) == 0) return key;
   return detail::JoinKey("simulation", key);
+}
+
+/// An error at a key of the scenario file (or of the --set override that set it).
+InputError ScenarioKeyError(const Scenario& s, const std::string& key, const std::string& message) {
+  if (s.source) return YamlReader::ErrorAtPath(*s.source, key, message);
+  return InputError("scenario " + s.name, key, message);
+}
+
+/// The plant's vehicle when the scenario gives it one or perturbs the controller's (null:
+/// the controller's, as before). Same number of thrusters as the controller's: the commands
+/// are the controller's, one per thruster.
+std::shared_ptr<const VehicleModel> BuildPlant(const Scenario& s, const VehicleModel& controller) {
+  if (!s.plant.apart()) return nullptr;
+  const VehicleParams& base = s.plant.vehicle ? s.plant.vehicle->params : s.vehicle.params;
+  if (base.thrusters.size() != controller.params().thrusters.size()) {
+    throw ScenarioKeyError(
+        s, "plant.vehicle.thrusters",
+        fmt::format("expected as many thrusters as the controller's vehicle ({}), "
+                    "got {}",
+                    controller.params().thrusters.size(), base.thrusters.size()));
+  }
+  VehicleParams params;
+  try {
+    params = Perturb(base, s.plant.perturb);
+  } catch (const ConfigError& e) {
+    throw ScenarioKeyError(s, detail::JoinKey("plant.perturb", e.key()), e.message());
+  }
+  try {
+    return std::make_shared<const VehicleModel>(std::move(params), VehicleRole::kPlant);
+  } catch (const ConfigError& e) {
+    throw ScenarioKeyError(s, detail::JoinKey("plant.perturb", e.key()), e.message());
+  }
+}
+
+/// The faults with the thrusters' names turned into indices of the plant's thrusters.
+std::vector<ThrusterFault> BuildFaults(const Scenario& s, const VehicleModel& plant) {
+  std::vector<ThrusterFault> faults;
+  const auto& thrusters = plant.params().thrusters;
+  for (size_t i = 0; i < s.faults.size(); ++i) {
+    const FaultConfig& f = s.faults[i];
+    int index = -1;
+    std::string names;
+    for (size_t k = 0; k < thrusters.size(); ++k) {
+      if (thrusters[k].name == f.thruster) index = static_cast<int>(k);
+      names += (names.empty() ? "" : ", ") + thrusters[k].name;
+    }
+    if (index < 0) {
+      throw ScenarioKeyError(s, detail::IndexKey("faults", i) + ".thruster",
+                             fmt::format("expected a thruster of the plant's vehicle ({}), got {}",
+                                         names, QuotedText(f.thruster)));
+    }
+    faults.push_back({index, f.at, f.force});
+  }
+  return faults;
 }
 
 /// Every valid solution of this vehicle for the config's task and E.
@@ -196,6 +254,15 @@ BuiltScenario BuildScenario(const Scenario& s) {
     c.nu0(kSurge) =
         std::visit([](const auto& t) { return t.ramp_time > 0.0 ? 0.0 : t.speed; }, s.trajectory);
   }
+  // The plant apart from the controller (docs/plant.md): all off by default.
+  c.control_every = s.simulation.control_every;
+  c.plant = BuildPlant(s, *b.model);
+  c.faults = BuildFaults(s, c.plant ? *c.plant : *b.model);
+  c.sensors.eta_sigma = s.sensors.noise.eta;
+  c.sensors.nu_sigma = s.sensors.noise.nu;
+  c.sensors.seed = static_cast<std::uint64_t>(s.sensors.seed);
+  if (s.batch_run) c.sensors.seed = RunSeed(c.sensors.seed, *s.batch_run);
+  c.sensors.delay = s.sensors.delay;
   try {
     b.simulator = std::make_unique<Simulator>(*b.model, *b.controller, *b.trajectory, b.sim);
   } catch (const ConfigError& e) {

@@ -76,6 +76,42 @@ void WriteField(YAML::Node* map, const std::string& key, const VehicleSpec& vehi
   (*map)[key] = VehicleToYaml(vehicle);
 }
 
+void ReadField(YamlReader& r, const std::string& key, std::optional<VehicleSpec>* vehicle,
+               const VehicleFileOrMap&) {
+  if (!r.Has(key)) return;  // the plant is the scenario's vehicle
+  const YamlSource& scenario = r.source();
+  const YAML::Node vn = r.Get(key);
+  auto source = std::make_shared<YamlSource>();
+  source->override_prefix = "plant.vehicle.";
+  source->overrides = scenario.overrides;
+  if (vn.IsScalar()) {
+    const std::string file = RelativeTo(scenario.file, vn.Scalar());
+    if (!fs::is_regular_file(file)) {
+      throw r.Error(key, fmt::format("expected a vehicle file (path relative to the scenario), "
+                                     "got {}: {} {}",
+                                     QuotedText(vn.Scalar()), file,
+                                     fs::exists(file) ? "is not a file" : "does not exist"));
+    }
+    source->file = file;
+    source->note = " (the plant's vehicle of " + scenario.file + ")";
+    YamlReader vr(LoadYamlFile(file), source);
+    *vehicle = ParseVehicle(vr);
+    (*vehicle)->file = file;
+  } else if (vn.IsMap()) {
+    source->file = scenario.file;
+    source->key_prefix = scenario.key_prefix + "plant.vehicle.";
+    YamlReader vr(vn, source, "");
+    *vehicle = ParseVehicle(vr);
+  } else {
+    throw r.Expected(key, "a vehicle file path or a vehicle map", vn);
+  }
+}
+
+void WriteField(YAML::Node* map, const std::string& key, const std::optional<VehicleSpec>& vehicle,
+                const VehicleFileOrMap&) {
+  if (vehicle) (*map)[key] = VehicleToYaml(*vehicle);
+}
+
 Scenario ParseScenario(const YAML::Node& root, std::shared_ptr<const YamlSource> source) {
   return Parse(root, std::move(source));
 }

@@ -448,7 +448,8 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
     {
       SweepRunOutcome& o = result.runs[i];
       try {
-        const Scenario scenario = LoadScenario(sweep.base, runs[i].overrides);
+        Scenario scenario = LoadScenario(sweep.base, runs[i].overrides);
+        scenario.batch_run = runs[i].index;  // its own noise seed
         RunOptions run_options;
         run_options.resolved_yaml = false;  // no run folder is written
         run_options.stop = options.stop;

@@ -4,6 +4,7 @@
 #include <set>
 #include <string>
 
+#include "handy/common/angles.h"
 #include "handy/common/error.h"
 #include "handy/kinematics/kinematics.h"
 
@@ -33,6 +34,25 @@ void CheckFinite(const Matrix& m, const std::string& key) {
 
 }  // namespace
 
+bool IsIdentity(const VehiclePerturbation& d) {
+  const VehiclePerturbation none;
+  for (const ThrusterPerturbation& t : d.thrusters) {
+    if (!t.position_offset.isZero(0.0) || !t.tilt_deg.isZero(0.0)) return false;
+  }
+  return d.mass == none.mass && d.inertia == none.inertia && d.added_mass == none.added_mass &&
+         d.linear_damping == none.linear_damping && d.quadratic_damping == none.quadratic_damping &&
+         d.buoyancy == none.buoyancy && d.r_G_offset.isZero(0.0) && d.r_B_offset.isZero(0.0) &&
+         d.extra_linear_damping.isZero(0.0) && d.extra_added_mass.isZero(0.0);
+}
+
+Matrix6 AddedMassCouplings(const Vector6& c) {
+  // (row, column) of X_wdot, X_qdot, Z_qdot, Y_pdot, Y_rdot, K_rdot in M_A (u v w p q r).
+  constexpr int kAt[6][2] = {{0, 2}, {0, 4}, {2, 4}, {1, 3}, {1, 5}, {3, 5}};
+  Matrix6 m = Matrix6::Zero();
+  for (int k = 0; k < 6; ++k) m(kAt[k][0], kAt[k][1]) = m(kAt[k][1], kAt[k][0]) = c(k);
+  return m;
+}
+
 VehicleParams Perturb(const VehicleParams& params, const VehiclePerturbation& d) {
   CheckFactor(d.mass, "mass");
   CheckFactor(d.inertia, "inertia");
@@ -50,7 +70,12 @@ VehicleParams Perturb(const VehicleParams& params, const VehiclePerturbation& d)
                             std::to_string(d.extra_linear_damping(i)));
     }
   }
-  CheckFinite(d.extra_added_mass, "extra_added_mass");
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(d.extra_added_mass(i))) {
+      throw ConfigError("extra_added_mass." + std::string(kAddedMassCouplings[i]),
+                        "expected a finite number, got " + std::to_string(d.extra_added_mass(i)));
+    }
+  }
 
   VehicleParams p = params;
   p.mass *= d.mass;
@@ -64,7 +89,8 @@ VehicleParams Perturb(const VehicleParams& params, const VehiclePerturbation& d)
   p.buoyancy *= d.buoyancy;
   if (!d.r_G_offset.isZero(0.0)) p.r_G += d.r_G_offset;
   if (!d.r_B_offset.isZero(0.0)) p.r_B += d.r_B_offset;
-  if (!d.extra_added_mass.isZero(0.0)) p.added_mass_off_diagonal += d.extra_added_mass;
+  if (!d.extra_added_mass.isZero(0.0))
+    p.added_mass_off_diagonal += AddedMassCouplings(d.extra_added_mass);
 
   std::set<std::string> seen;
   for (size_t i = 0; i < d.thrusters.size(); ++i) {
@@ -84,10 +110,12 @@ VehicleParams Perturb(const VehicleParams& params, const VehiclePerturbation& d)
                         "no thruster named '" + t.name + "' in the vehicle (it has " + names + ")");
     }
     CheckFinite(t.position_offset, key + ".position_offset");
-    CheckFinite(t.tilt, key + ".tilt_deg");
+    CheckFinite(t.tilt_deg, key + ".tilt_deg");
     if (!t.position_offset.isZero(0.0)) target->position += t.position_offset;
-    if (!t.tilt.isZero(0.0))
-      target->direction = RotationBodyToNed(EulerTrig(t.tilt)) * target->direction;
+    if (!t.tilt_deg.isZero(0.0)) {
+      const Vector3 tilt(Rad(t.tilt_deg.x()), Rad(t.tilt_deg.y()), Rad(t.tilt_deg.z()));
+      target->direction = RotationBodyToNed(EulerTrig(tilt)) * target->direction;
+    }
   }
   ValidateVehicleParams(p, VehicleRole::kPlant);
   return p;

@@ -39,7 +39,8 @@ Simulator::Simulator(const VehicleModel& model, Controller& controller,
     : controller_(controller),
       trajectory_(trajectory),
       config_(config),
-      plant_(config.plant ? *config.plant : model, config.faults, config.dt > 0.0 ? config.dt : 1.0,
+      plant_(config.plant ? *config.plant : model, config.faults,
+             config.dt > 0.0 && std::isfinite(config.dt) ? config.dt : 1.0,  // dt checked below
              config.plant != nullptr),
       sensors_(config.sensors) {
   RequireNumber("dt", config_.dt, Positive("s"));
@@ -47,9 +48,9 @@ Simulator::Simulator(const VehicleModel& model, Controller& controller,
     throw ConfigError("duration", "expected a finite duration [s]");
   }
   if (config_.control_every < 1) {
-    throw ConfigError("control_every",
-                      fmt::format("expected a whole number of plant steps >= 1, got {}",
-                                  config_.control_every));
+    throw ConfigError(
+        "control_every",
+        fmt::format("expected a whole number of plant steps >= 1, got {}", config_.control_every));
   }
   if (!config_.eta0.allFinite()) throw ConfigError("eta0", "the initial pose is not finite");
   if (std::abs(config_.eta0(kPitch)) > config_.max_pitch) {  // J2 (eq. 2c) singular at ±90 deg

@@ -1635,3 +1635,77 @@ cases:
   - name: output_in_proc
     args: ["run", "scenarios/paper-hp.yaml", "--out", "/proc/handy-run", "--set", "controller.K=1e300"]
     message: ["/proc/handy-run: cannot create a folder in /proc"]
+  # The plant apart from the controller (docs/plant.md): thruster response, noise, control
+  # rate, faults, perturbation, plant keys.
+  - name: set_thruster_time_constant_neg
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "vehicle.thrusters[0].time_constant=-0.1"]
+    exit: 2
+    message: ["--set vehicle.thrusters[0].time_constant", ">= 0 [s]"]
+  - name: set_thruster_rate_limit_zero
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "vehicle.thrusters[1].rate_limit=0"]
+    exit: 2
+    message: ["--set vehicle.thrusters[1].rate_limit", "> 0 [N/s]"]
+  - name: set_thruster_dead_band_neg
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "vehicle.thrusters[2].dead_band=-1"]
+    exit: 2
+    message: "--set vehicle.thrusters[2].dead_band"
+  - name: set_noise_sigma_neg
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "sensors.noise.eta=[0, 0, -0.1, 0, 0, 0]"]
+    exit: 2
+    message: ["--set sensors.noise.eta", ">= 0"]
+  - name: set_noise_sigma_nan
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "sensors.noise.nu=.nan"]
+    exit: 2
+    message: "--set sensors.noise.nu"
+  - name: set_sensors_delay_neg
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "sensors.delay=-1"]
+    exit: 2
+    message: "--set sensors.delay"
+  - name: set_control_every_zero
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "simulation.control_every=0"]
+    exit: 2
+    message: "--set simulation.control_every"
+  - name: set_control_every_fraction
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "simulation.control_every=2.5"]
+    exit: 2
+    message: "--set simulation.control_every"
+  - name: set_fault_unknown_thruster
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "faults=[{thruster: T9, at: 1}]"]
+    exit: 2
+    message: ["--set faults[0].thruster", "T1, T2, T3, T4", "T9"]
+  - name: set_fault_time_neg
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "faults=[{thruster: T1, at: -1}]"]
+    exit: 2
+    message: "--set faults[0].at"
+  - name: set_fault_without_time
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "faults=[{thruster: T1}]"]
+    exit: 2
+    message: "faults[0].at"
+  - name: set_perturb_mass_indefinite
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "plant.perturb.extra_added_mass={Y_rdot: -50}"]
+    exit: 2
+    message: ["plant.perturb.added_mass", "positive definite"]
+  - name: set_perturb_mass_zero
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "plant.perturb.mass=0"]
+    exit: 2
+    message: "--set plant.perturb.mass"
+  - name: set_perturb_unknown_thruster
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "plant.perturb.thrusters=[{name: T7, tilt_deg: [0, 0, 5]}]"]
+    exit: 2
+    message: ["--set plant.perturb.thrusters[0].name", "T7"]
+  - name: set_plant_unknown_key
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "plant.colour=red"]
+    exit: 2
+    message: ["--set plant.colour", "unknown key"]
+  - name: set_plant_vehicle_missing
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "plant.vehicle=../vehicles/none.yaml"]
+    exit: 2
+    message: ["--set plant.vehicle", "does not exist"]
+  - name: plant_vehicle_other_thruster_count
+    args: ["run", "cases/s.yaml"]
+    files:
+      s.yaml:
+        from: scenarios/paper-hp.yaml
+        append: "plant: {vehicle: ../vehicles/bluerov2.yaml}\n"
+    exit: 2
+    message: ["cases/s.yaml: plant.vehicle.thrusters", "as many thrusters"]

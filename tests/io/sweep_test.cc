@@ -614,6 +614,37 @@ TEST(RunSweep, JobsDoNotChangeTheTableAndEachRowReproducesItsRun) {
   EXPECT_NE(t1.At(0, "max_abs_e_x_m"), t1.At(1, "max_abs_e_x_m"));
 }
 
+// Sensor noise in a sweep: run i draws from RunSeed(sensors.seed, i), so two runs that differ
+// only in what the metrics count end apart (different noise), and the sweep run again gives the
+// same table; without noise the two runs end at the same state.
+TEST(RunSweep, ItsRunsGetDifferentReproducibleNoise) {
+  const auto final_errors = [](const std::string& noise) {
+    TempDir dir;
+    const std::string file =
+        WriteFile(dir.path() / "s.yaml",
+                  fmt::format("name: short\nbase: {}\nset: {{simulation.duration: 2{}}}\n"
+                              "grid:\n  simulation.metrics_from: [0, 0.5]\n",
+                              kBase, noise));
+    const Sweep sweep = LoadSweep(file);
+    const std::vector<SweepRun> runs = ExpandSweep(sweep);
+    ValidateSweep(sweep, runs);
+    const SweepResult r = RunSweep(sweep, runs, dir.path() / "out", {});
+    std::vector<double> e;
+    for (const SweepRunOutcome& o : r.runs) {
+      EXPECT_TRUE(o.finished()) << o.message;
+      e.push_back(o.metrics.final_e_x_m);
+    }
+    return e;
+  };
+  const std::vector<double> quiet = final_errors("");
+  ASSERT_EQ(quiet.size(), 2u);
+  EXPECT_EQ(quiet[0], quiet[1]);
+  const std::string noise = ", sensors.noise.eta: 0.01, sensors.seed: 3";
+  const std::vector<double> a = final_errors(noise), b = final_errors(noise);
+  EXPECT_NE(a[0], a[1]);
+  EXPECT_EQ(a, b);
+}
+
 TEST(RunSweep, SummaryStatisticsAreThoseOfRunsCsv) {
   TempDir dir;
   const std::string file =

@@ -78,8 +78,8 @@ TEST(Perturb, EachFactorAndOffsetActsOnItsParameter) {
 TEST(Perturb, ThrusterOffsetsAndTiltsMoveItsColumnOfB) {
   const VehicleParams p = RsmParams();
   VehiclePerturbation d;
-  d.thrusters.push_back({"T2", Vector3(0.01, 0.0, -0.02), Vector3(0.0, 0.0, Rad(10.0))});
-  d.thrusters.push_back({"T3", Vector3::Zero(), Vector3(Rad(5.0), 0.0, 0.0)});
+  d.thrusters.push_back({"T2", Vector3(0.01, 0.0, -0.02), Vector3(0.0, 0.0, 10.0)});
+  d.thrusters.push_back({"T3", Vector3::Zero(), Vector3(5.0, 0.0, 0.0)});
   const VehicleParams q = Perturb(p, d);
   EXPECT_EQ(q.thrusters[1].position, p.thrusters[1].position + Vector3(0.01, 0.0, -0.02));
   // T2 pushes along +x; a yaw tilt of 10 deg turns it to (cos 10, sin 10, 0).
@@ -103,12 +103,21 @@ TEST(Perturb, ThrusterOffsetsAndTiltsMoveItsColumnOfB) {
 
 TEST(Perturb, OffDiagonalAddedMassTheControllerDoesNotKnow) {
   VehiclePerturbation d;
-  d.extra_added_mass(1, 5) = d.extra_added_mass(5, 1) = -0.8;  // Y_rdot = N_vdot
+  d.extra_added_mass << -0.3, 0.0, 0.2, 0.0, -0.8, 0.05;  // X_wdot, Z_qdot, Y_rdot = N_vdot, K_rdot
+  EXPECT_FALSE(IsIdentity(d));
   const VehicleParams q = Perturb(RsmParams(), d);
   const VehicleModel model(q);
   EXPECT_EQ(model.M_A()(1, 5), 0.8);
   EXPECT_EQ(model.M_A()(5, 1), 0.8);
+  EXPECT_EQ(model.M_A()(0, 2), 0.3);
+  EXPECT_EQ(model.M_A()(2, 0), 0.3);
+  EXPECT_EQ(model.M_A()(2, 4), -0.2);
+  EXPECT_EQ(model.M_A()(4, 2), -0.2);
+  EXPECT_EQ(model.M_A()(3, 5), -0.05);
+  EXPECT_EQ(model.M_A()(0, 4), 0.0);
+  EXPECT_EQ(model.M_A()(1, 3), 0.0);
   EXPECT_EQ(model.M_A().diagonal(), -RsmParams().added_mass);
+  EXPECT_EQ(model.M_A(), model.M_A().transpose());
 }
 
 TEST(Perturb, BadPerturbationsAreRefusedByKey) {
@@ -122,6 +131,7 @@ TEST(Perturb, BadPerturbationsAreRefusedByKey) {
     return "";
   };
   VehiclePerturbation d;
+  EXPECT_TRUE(IsIdentity(d));
   EXPECT_EQ(key_of(d), "");
   d.mass = 0.0;
   EXPECT_EQ(key_of(d), "mass");
@@ -155,7 +165,7 @@ TEST(Perturb, BadPerturbationsAreRefusedByKey) {
   EXPECT_EQ(key_of(d), "thrusters[0].tilt_deg");
   // A perturbation that makes M indefinite is refused by the vehicle's check.
   d = {};
-  d.extra_added_mass(1, 5) = d.extra_added_mass(5, 1) = -50.0;
+  d.extra_added_mass(4) = -50.0;  // Y_rdot
   EXPECT_EQ(key_of(d), "added_mass");
   // Scaling every added mass to 0 keeps M = M_RB positive definite: allowed.
   d = {};

@@ -295,6 +295,8 @@ void YamlReadArchive::Visit(std::string_view key, T* section) {
 template <class T>
 requires Serializable<T, YamlReadArchive>
 void YamlReadArchive::Visit(std::string_view key, std::vector<T>* items, const ListSize& size) {
+  // A list that may be empty may also be left out: it keeps its default.
+  if (size.min == 0 && !r_.Has(std::string(key))) return;
   items->clear();
   for (YamlReader& element : r_.MapList(std::string(key), size.min, size.max)) {
     T item;

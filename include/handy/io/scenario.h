@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include "handy/io/controller_config.h"
 #include "handy/io/vehicle_file.h"
 #include "handy/io/yaml_reader.h"
+#include "handy/model/perturbation.h"
 #include "handy/trajectory/trajectory.h"
 
 namespace handy::io {
@@ -66,17 +68,73 @@ struct SimulationSettings {
   double metrics_from = 0.0;
   /// [m] the point (body frame) whose errors the run logs; empty: auto, the controller's E.
   std::optional<Vector3> tracking_point;
+  /// The controller runs every control_every plant steps, its output held in between.
+  int control_every = 1;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("dt", &dt, Positive("s"));
     a->Visit("duration", &duration, Positive("s").OrWord("auto"));
     a->Visit("metrics_from", &metrics_from, NonNegative("s"));
     a->Visit("tracking_point", &tracking_point, Finite("m").OrWord("auto"));
+    a->Visit("control_every", &control_every, AtLeast(1));
   }
 };
 
 /// The spec of `vehicle:`: a vehicle file's path (relative to the scenario) or a vehicle map.
 struct VehicleFileOrMap {};
+
+/// `plant:`: the vehicle the simulation moves, apart from the controller's (docs/plant.md).
+/// Absent (or neither key given): the plant is the controller's vehicle, as before.
+struct PlantConfig {
+  /// Its own vehicle (a file relative to the scenario, or a map); empty: the scenario's.
+  std::optional<VehicleSpec> vehicle;
+  /// Applied to that vehicle (the defaults change nothing).
+  VehiclePerturbation perturb;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("vehicle", &vehicle, VehicleFileOrMap{});
+    a->Visit("perturb", &perturb);
+  }
+  /// The plant differs from the controller's vehicle object (its own vehicle or a perturbation).
+  bool apart() const { return vehicle.has_value() || !IsIdentity(perturb); }
+};
+
+/// One of `faults:`: a thruster of the plant stuck at `force` from time `at` on.
+struct FaultConfig {
+  std::string thruster;  ///< its name in the plant's vehicle
+  double at = 0.0;       ///< [s]
+  double force = 0.0;    ///< [N]; 0: a dead thruster
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("thruster", &thruster, kRequired);
+    a->Visit("at", &at, NonNegative("s").Required());
+    a->Visit("force", &force, Finite("N"));
+  }
+};
+
+/// `sensors.noise:`, the standard deviations of the Gaussian noise per DOF.
+struct SensorNoiseConfig {
+  Vector6 eta = Vector6::Zero();  ///< [m, m, m, rad, rad, rad]
+  Vector6 nu = Vector6::Zero();   ///< [m/s, m/s, m/s, rad/s, rad/s, rad/s]
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("eta", &eta, NonNegative("m, rad").OneForAll());
+    a->Visit("nu", &nu, NonNegative("m/s, rad/s").OneForAll());
+  }
+};
+
+/// `sensors:`: what the controller is given instead of the true state (sim/sensors.h).
+struct SensorsConfig {
+  SensorNoiseConfig noise;
+  int seed = 1;   ///< of the noise (a sweep's run i: RunSeed(seed, i), sim/run_seed.h)
+  int delay = 0;  ///< [control periods]
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("noise", &noise);
+    a->Visit("seed", &seed, AtLeast(0));
+    a->Visit("delay", &delay, AtLeast(0));
+  }
+};
 
 struct Scenario {
   std::string name;
@@ -87,9 +145,16 @@ struct Scenario {
   EnvironmentConfig environment;
   InitialConfig initial;
   SimulationSettings simulation;
+  PlantConfig plant;
+  std::vector<FaultConfig> faults;
+  SensorsConfig sensors;
   /// The scenario file and the overrides applied, so that errors found later (building)
   /// name the right file or override.
   std::shared_ptr<const YamlSource> source;
+  /// Not in the file: the index of this run in a sweep, whose noise seed is then
+  /// RunSeed(sensors.seed, index) (sim/run_seed.h), so that the sweep's runs get different,
+  /// reproducible noise.
+  std::optional<std::uint64_t> batch_run;
 
   /// The fields of the file (common/field.h); `vehicle` is a path or a map (ReadField below,
   /// then ParseVehicle). A new section is one line here and its struct.
@@ -103,12 +168,21 @@ struct Scenario {
     a->Visit("environment", &environment);
     a->Visit("initial", &initial);
     a->Visit("simulation", &simulation);
+    a->Visit("plant", &plant);
+    a->Visit("faults", &faults, ListSize{0, 64});
+    a->Visit("sensors", &sensors);
   }
 };
 
 void ReadField(YamlReader& reader, const std::string& key, VehicleSpec* vehicle,
                const VehicleFileOrMap&);
 void WriteField(YAML::Node* map, const std::string& key, const VehicleSpec& vehicle,
+                const VehicleFileOrMap&);
+/// The plant's vehicle: absent, empty; else as the scenario's (its file relative to the
+/// scenario, errors under plant.vehicle); written only when given.
+void ReadField(YamlReader& reader, const std::string& key, std::optional<VehicleSpec>* vehicle,
+               const VehicleFileOrMap&);
+void WriteField(YAML::Node* map, const std::string& key, const std::optional<VehicleSpec>& vehicle,
                 const VehicleFileOrMap&);
 
 /// Loads a scenario file, applies the overrides ("KEY=VALUE", VALUE parsed as YAML) to the
