@@ -69,7 +69,7 @@ INSTANTIATE_TEST_SUITE_P(
                {},
                kUnknownKey.c_str(),
                "FILE: speed: unknown key (valid keys at the top level: name, description, vehicle, "
-               "controller, trajectory, environment, initial, simulation)"},
+               "controller, trajectory, environment, initial, simulation, plant, faults, sensors)"},
         BadRun{"wrong type",
                {"--set", "trajectory.rails=three"},
                "",
