@@ -1,5 +1,5 @@
 name: paper-hp-real-plant
-description: "The paper's task with H_p against a plant that behaves like a vehicle: thrusters with a 0.1 s lag and a 100 N/s rate limit of 100 N/s, a heavier plant with damping the controller does not know, sensor noise, a control rate of 50 Hz, and T4 stuck from t = 154 s (docs/plant.md)."
+description: "The paper's task with H_p against a plant that behaves like a vehicle: thrusters with a 0.1 s lag and a rate limit of 100 N/s, a heavier plant with damping the controller does not know, sensor noise, a control rate of 50 Hz, and T4 stuck from t = 154 s (docs/plant.md)."
 vehicle: ../vehicles/rsm.yaml
 controller:
   kind: handy
