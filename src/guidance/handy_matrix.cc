@@ -185,13 +185,18 @@ DofMask ParseDofList(const std::string& list, const std::string& key) {
   for (char& ch : normalized)
     if (ch == '+') ch = ',';
   DofMask h = DofMask::Zero();
-  std::stringstream ss(normalized);
-  std::string t;
+  // Split at every separator, the last one included ("roll+" has an empty second name, which
+  // std::getline would not report): an empty name or a name given twice is a typo.
   bool any = false;
-  while (std::getline(ss, t, ',')) {
+  for (size_t begin = 0;;) {
+    const size_t end = normalized.find(',', begin);
+    std::string t = normalized.substr(begin, end - begin);  // to the end when end is npos
     t.erase(0, t.find_first_not_of(" \t"));
     t.erase(t.find_last_not_of(" \t") + 1);
-    if (t.empty()) continue;
+    if (t.empty()) {
+      if (normalized.find_first_not_of(" \t") == std::string::npos) break;  // all blank
+      throw ConfigError(key, "an empty DOF name in '" + list + "'");
+    }
     int idx = -1;
     for (int i = 0; i < 6; ++i)
       if (t == kDofNames[static_cast<size_t>(i)]) idx = i;
@@ -199,8 +204,11 @@ DofMask ParseDofList(const std::string& list, const std::string& key) {
       throw ConfigError(key,
                         "unknown DOF '" + t + "'; expected surge, sway, heave, roll, pitch or yaw");
     }
+    if (h(idx) != 0.0) throw ConfigError(key, "'" + t + "' given twice in '" + list + "'");
     h(idx) = 1.0;
     any = true;
+    if (end == std::string::npos) break;
+    begin = end + 1;
   }
   if (!any) throw ConfigError(key, "expected a list of DOFs such as surge,sway,heave,yaw");
   return h;

@@ -1010,6 +1010,18 @@ cases:
     args: ["solutions", "vehicles/rsm.yaml", "--min-lever", "-0.1"]
     exit: 2
     message: ["--min-lever", "got '-0.1'"]
+  - name: set_solution_trailing_plus
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "controller.solution=roll+"]
+    exit: 2
+    message: ["--set controller.solution", "an empty DOF name in 'roll+'"]
+  - name: set_solution_twice
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "controller.solution=yaw+yaw"]
+    exit: 2
+    message: ["--set controller.solution", "'yaw' given twice in 'yaw+yaw'"]
+  - name: check_task_empty_name
+    args: ["check", "vehicles/rsm.yaml", "--task", "surge,,sway,heave,yaw"]
+    exit: 2
+    message: ["--task", "an empty DOF name in 'surge,,sway,heave,yaw'"]
   - name: check_point_two_numbers
     args: ["check", "vehicles/rsm.yaml", "--point", "1,2"]
     exit: 2
