@@ -102,7 +102,8 @@ DofMask ParseTask(const py::object& task) {
     list = task.cast<std::string>();
   } else {
     try {
-      for (const std::string& s : task.cast<std::vector<std::string>>()) list += s + ",";
+      for (const std::string& s : task.cast<std::vector<std::string>>())
+        list += (list.empty() ? "" : ",") + s;
     } catch (const py::cast_error&) {
       throw py::value_error(
           "task: expected a list of DOF names such as "
