@@ -22,6 +22,7 @@
 
 #include "handy/common/angles.h"
 #include "testing/cli.h"
+#include "testing/csv.h"
 
 namespace handy {
 namespace {
@@ -32,34 +33,8 @@ using testing::ReadFile;
 using testing::RunCli;
 using testing::TempDir;
 
-/// timeseries.csv as columns by name.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  std::vector<double> Column(const std::string& name) const {
-    std::vector<double> c;
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] != name) continue;
-      for (const auto& r : rows) c.push_back(r[i]);
-    }
-    EXPECT_FALSE(c.empty()) << "no column " << name;
-    return c;
-  }
-};
-
-Csv ReadCsv(const std::string& path) {
-  std::istringstream in(ReadFile(path));
-  Csv csv;
-  std::string line, cell;
-  std::getline(in, line);
-  for (std::istringstream h(line); std::getline(h, cell, ',');) csv.header.push_back(cell);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    for (std::istringstream r(line); std::getline(r, cell, ',');) row.push_back(std::stod(cell));
-    csv.rows.push_back(row);
-  }
-  return csv;
-}
+using Csv = testing::NumericCsv;
+using testing::ReadNumericCsv;
 
 Csv RunScenario(const TempDir& dir, const std::string& scenario, const std::string& out,
                 const std::vector<std::string>& sets = {}) {
@@ -70,7 +45,7 @@ Csv RunScenario(const TempDir& dir, const std::string& scenario, const std::stri
   }
   const CliResult r = RunCli(args);
   EXPECT_EQ(r.exit_code, 0) << scenario << ": " << r.err;
-  return ReadCsv(dir / (out + "/timeseries.csv"));
+  return ReadNumericCsv(dir / (out + "/timeseries.csv"));
 }
 
 double PeakAbs(const std::vector<double>& v, size_t n) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "testing/cli.h"
+#include "testing/csv.h"
 
 namespace {
 
@@ -29,32 +30,8 @@ Result Cli(const std::vector<std::string>& args) {
 std::string V(const char* f) { return std::string(HANDY_SOURCE_DIR) + "/vehicles/" + f; }
 std::string S(const char* f) { return std::string(HANDY_SOURCE_DIR) + "/scenarios/" + f; }
 
-/// timeseries.csv as columns by name.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  std::vector<double> Column(const std::string& name) const {
-    std::vector<double> c;
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] != name) continue;
-      for (const auto& r : rows) c.push_back(r[i]);
-    }
-    return c;
-  }
-};
-Csv ReadCsv(const std::string& path) {
-  std::istringstream in(ReadFile(path));
-  Csv csv;
-  std::string line, cell;
-  std::getline(in, line);
-  for (std::istringstream h(line); std::getline(h, cell, ',');) csv.header.push_back(cell);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    for (std::istringstream r(line); std::getline(r, cell, ',');) row.push_back(std::stod(cell));
-    csv.rows.push_back(row);
-  }
-  return csv;
-}
+using Csv = handy::testing::NumericCsv;
+using handy::testing::ReadNumericCsv;
 
 TEST(VehiclesCli, SolutionsRsmListsHpAndHr) {
   const Result r =
@@ -163,7 +140,7 @@ TEST(VehiclesCli, OpenLoopScenario) {
                         " {t: 1, forces: [2, 2, 1, 1]}]}",
                         "--set", "simulation.duration=2", "-q", "-o", tmp / "ol"});
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  const Csv csv = ReadCsv(tmp / "ol/timeseries.csv");
+  const Csv csv = ReadNumericCsv(tmp / "ol/timeseries.csv");
   const std::vector<double> t = csv.Column("t");
   ASSERT_EQ(t.size(), 201u);
   const double R = 0.2;                        // Table 1's thruster lever
