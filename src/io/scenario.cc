@@ -95,13 +95,13 @@ void ReadField(YamlReader& r, const std::string& key, std::optional<VehicleSpec>
     source->file = file;
     source->note = " (the plant's vehicle of " + scenario.file + ")";
     YamlReader vr(LoadYamlFile(file), source);
-    *vehicle = ParseVehicle(vr);
+    *vehicle = ParseVehicle(vr, VehicleRole::kPlant);
     (*vehicle)->file = file;
   } else if (vn.IsMap()) {
     source->file = scenario.file;
     source->key_prefix = scenario.key_prefix + "plant.vehicle.";
     YamlReader vr(vn, source, "");
-    *vehicle = ParseVehicle(vr);
+    *vehicle = ParseVehicle(vr, VehicleRole::kPlant);
   } else {
     throw r.Expected(key, "a vehicle file path or a vehicle map", vn);
   }

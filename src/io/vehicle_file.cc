@@ -169,7 +169,7 @@ const char* ShapeName(HullGeometry::Shape shape) {
   return "cylinder";
 }
 
-VehicleSpec ParseVehicle(YamlReader& r) {
+VehicleSpec ParseVehicle(YamlReader& r, VehicleRole role) {
   VehicleSpec spec;
   VehicleParams& p = spec.params;
   p.name = r.String("name");
@@ -218,7 +218,7 @@ VehicleSpec ParseVehicle(YamlReader& r) {
     p.thrusters.push_back(ReadThruster(t));
   r.Done();
   try {
-    ValidateVehicleParams(p);
+    ValidateVehicleParams(p, role);
   } catch (const ConfigError& e) {
     throw YamlReader::ErrorAtPath(r.source(), FileKey(e.key()), e.message());
   }

@@ -65,6 +65,30 @@ TEST(PlantKeys, ThePlantOfTheSameVehicleFileIsTheNominalRunBitForBit) {
   EXPECT_NE(b.sim.plant.get(), b.model.get());  // its own object
 }
 
+// A plant's thrusters may be any layout (docs/plant.md): here every RSM thruster pushes along
+// (1, 1, 1), so no DOF is actuated independently. The plant's vehicle file is accepted; the same
+// file as the controller's vehicle is refused (the controller needs h_OB).
+TEST(PlantKeys, ThePlantsVehicleFileNeedsNoIndependentlyActuatedDof) {
+  const TempDir dir;
+  std::string text = handy::testing::ReadFile(std::string(HANDY_SOURCE_DIR) + "/vehicles/rsm.yaml");
+  for (const std::string from : {"direction: [1, 0, 0]", "direction: [0, 0, 1]"}) {
+    for (size_t at = text.find(from); at != std::string::npos; at = text.find(from))
+      text.replace(at, from.size(), "direction: [1, 1, 1]");
+  }
+  const std::string tilted = WriteFile(dir.path() / "tilted.yaml", text);
+  const BuiltScenario b = BuildScenario(LoadScenario(kHp, {"plant.vehicle=" + tilted}));
+  ASSERT_NE(b.sim.plant, nullptr);
+  EXPECT_EQ(b.sim.plant->params().thrusters[0].direction.x(),
+            b.sim.plant->params().thrusters[0].direction.z());
+  try {
+    LoadScenario(kHp, {"vehicle=" + tilted});
+    ADD_FAILURE() << "the tilted layout was accepted as the controller's vehicle";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("actuate no DOF independently"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(PlantKeys, APerturbationChangesThePlantOnly) {
   const std::vector<std::string> perturb = {
       "plant.perturb.mass=1.02", "plant.perturb.extra_linear_damping=[-3, 0, 0, 0, 0, 0]",

@@ -38,8 +38,9 @@ struct VehicleSpec {
 
 /// Reads a vehicle map: every key checked, derived values filled (inertia from a shape,
 /// weight auto, buoyancy from a volume, unit thrust directions), then ValidateVehicleParams,
-/// whose ConfigError becomes an InputError at the same key. Throws InputError.
-VehicleSpec ParseVehicle(YamlReader& reader);
+/// whose ConfigError becomes an InputError at the same key; `role` says whose vehicle it is (a
+/// plant's thrusters need not actuate a DOF independently). Throws InputError.
+VehicleSpec ParseVehicle(YamlReader& reader, VehicleRole role = VehicleRole::kController);
 
 /// Loads and parses a vehicle file. Throws InputError naming the file and key.
 VehicleSpec LoadVehicleFile(const std::string& path);
