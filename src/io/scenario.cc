@@ -11,8 +11,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool IsVehicleOverride(const std::string& key) {
-  return key.rfind("vehicle.", 0) == 0 || key.rfind("vehicle[", 0) == 0;
+/// True when `key` is under `prefix` ("vehicle" or "plant.vehicle": `vehicle.mass`,
+/// `vehicle[...]`).
+bool IsOverrideUnder(const std::string& key, const std::string& prefix) {
+  return key.rfind(prefix + ".", 0) == 0 || key.rfind(prefix + "[", 0) == 0;
 }
 
 std::string RelativeTo(const std::string& scenario_file, const std::string& path) {
@@ -97,6 +99,13 @@ void ReadField(YamlReader& r, const std::string& key, std::optional<VehicleSpec>
     YamlReader vr(LoadYamlFile(file), source);
     *vehicle = ParseVehicle(vr, VehicleRole::kPlant);
     (*vehicle)->file = file;
+  } else if (vn.IsMap() && !scenario.inlined_plant_vehicle_file.empty()) {
+    // A vehicle file inlined for an override under plant.vehicle.: errors name that file.
+    source->file = scenario.inlined_plant_vehicle_file;
+    source->note = " (the plant's vehicle of " + scenario.file + ")";
+    YamlReader vr(vn, source, "");
+    *vehicle = ParseVehicle(vr, VehicleRole::kPlant);
+    (*vehicle)->file = source->file;
   } else if (vn.IsMap()) {
     source->file = scenario.file;
     source->key_prefix = scenario.key_prefix + "plant.vehicle.";
@@ -126,22 +135,33 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     source->overrides.push_back(overrides.back().key);
     source->override_texts.push_back(text);
   }
-  // An override inside a vehicle given by path: inline the file's map first, so the override
-  // has a map to land in (errors on the other keys still name the vehicle file).
-  std::string& inlined = source->inlined_vehicle_file;
-  const YAML::Node& croot = root;
-  for (const Override& o : overrides) {
-    if (IsVehicleOverride(o.key) && croot["vehicle"].IsScalar()) {
-      inlined = RelativeTo(path, croot["vehicle"].Scalar());
-      if (!fs::is_regular_file(inlined)) {
-        throw InputError(path, "vehicle",
-                         fmt::format("expected a vehicle file, got {}: {} {}",
-                                     QuotedText(croot["vehicle"].Scalar()), inlined,
-                                     fs::exists(inlined) ? "is not a file" : "does not exist"));
+  // An override inside a vehicle given by path (the scenario's or the plant's): inline the
+  // file's map first, so the override has a map to land in (errors on the other keys still
+  // name the vehicle file).
+  // (Reads go through const nodes, which add no key; an absent key is a node that is not
+  // IsDefined(), and asking its type would throw.)
+  const auto inline_vehicle = [&](YAML::Node parent, const std::string& prefix,
+                                  std::string* inlined) {
+    const YAML::Node& cparent = parent;
+    const YAML::Node vehicle = cparent["vehicle"];
+    if (!vehicle.IsDefined() || !vehicle.IsScalar()) return;
+    for (const Override& o : overrides) {
+      if (!IsOverrideUnder(o.key, prefix)) continue;
+      *inlined = RelativeTo(path, vehicle.Scalar());
+      if (!fs::is_regular_file(*inlined)) {
+        throw InputError(
+            path, prefix,
+            fmt::format("expected a vehicle file, got {}: {} {}", QuotedText(vehicle.Scalar()),
+                        *inlined, fs::exists(*inlined) ? "is not a file" : "does not exist"));
       }
-      root["vehicle"] = LoadYamlFile(inlined);
-      break;
+      parent["vehicle"] = LoadYamlFile(*inlined);
+      return;
     }
+  };
+  inline_vehicle(root, "vehicle", &source->inlined_vehicle_file);
+  const YAML::Node& croot = root;
+  if (const YAML::Node plant = croot["plant"]; plant.IsDefined() && plant.IsMap()) {
+    inline_vehicle(root["plant"], "plant.vehicle", &source->inlined_plant_vehicle_file);
   }
   // Aliases expanded first, so that an override changes the path it names and no other.
   if (!overrides.empty()) root = UnsharedTree(root, path);

@@ -89,6 +89,28 @@ TEST(PlantKeys, ThePlantsVehicleFileNeedsNoIndependentlyActuatedDof) {
   }
 }
 
+// --set under plant.vehicle. reaches a plant's vehicle given as a file (its map is inlined
+// first, as for the scenario's vehicle); an error in it names the vehicle file.
+TEST(PlantKeys, AnOverrideReachesThePlantsVehicleFile) {
+  const TempDir dir;
+  std::string text = handy::testing::ReadFile(kHp);
+  const std::string rsm = std::string(HANDY_SOURCE_DIR) + "/vehicles/rsm.yaml";
+  text.replace(text.find("../vehicles/rsm.yaml"), 20, rsm);
+  const std::string file =
+      WriteFile(dir.path() / "s.yaml", text + "plant:\n  vehicle: " + rsm + "\n");
+  const BuiltScenario b = BuildScenario(LoadScenario(file, {"plant.vehicle.mass=31"}));
+  ASSERT_NE(b.sim.plant, nullptr);
+  EXPECT_EQ(b.sim.plant->params().mass, 31.0);
+  EXPECT_NE(b.model->params().mass, 31.0);  // the controller's vehicle is untouched
+  try {
+    LoadScenario(file, {"plant.vehicle.mass=31", "plant.vehicle.thrusters[0].direction=[0, 0, 0]"});
+    ADD_FAILURE() << "a zero thrust direction was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.vehicle.thrusters[0].direction"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(PlantKeys, APerturbationChangesThePlantOnly) {
   const std::vector<std::string> perturb = {
       "plant.perturb.mass=1.02", "plant.perturb.extra_linear_damping=[-3, 0, 0, 0, 0, 0]",

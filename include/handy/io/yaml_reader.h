@@ -51,6 +51,9 @@ struct YamlSource {
   /// A scenario's vehicle file whose map was inlined for an override under `vehicle.` (its
   /// other errors still name that file); empty otherwise.
   std::string inlined_vehicle_file;
+  /// The same for the plant's vehicle file (`plant.vehicle`) and overrides under
+  /// `plant.vehicle.`.
+  std::string inlined_plant_vehicle_file;
 };
 
 /// One --set KEY=VALUE override; VALUE is parsed as YAML.
