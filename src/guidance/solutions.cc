@@ -160,8 +160,8 @@ std::string SolutionSet::Report() const {
 SolutionSet EnumerateSolutions(const DofMask& h_OB, const DofMask& task, const Vector3& E,
                                double min_lever) {
   CheckMask(h_OB, "h_OB");
-  CheckMask(task, "controller.task");
-  if (!E.allFinite()) throw ConfigError("controller.tracking_point", "expected finite coordinates");
+  CheckMask(task, "task");  // the caller adds its section (the builder: controller.)
+  if (!E.allFinite()) throw ConfigError("tracking_point", "expected finite coordinates");
   SolutionSet set;
   set.h_OB = h_OB;
   set.task = task;

@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <string>
 
 #include "handy/actuation/thrusters.h"
 #include "handy/common/error.h"
@@ -258,6 +259,23 @@ TEST(Solutions, ThreeCompensationsAreJointlySingular) {
   EXPECT_TRUE(set.solutions.empty());
   ASSERT_FALSE(set.reasons.empty());
   EXPECT_NE(set.reasons[0].find("perpendicular to E"), std::string::npos) << set.reasons[0];
+}
+
+// Bad input names the argument in the guidance module's own words (task, tracking_point); the
+// caller adds its section (the scenario builder: controller.).
+TEST(Solutions, BadInputNamesItsOwnKey) {
+  const auto key_of = [](const DofMask& task, const Vector3& E) {
+    try {
+      EnumerateSolutions(testing::RsmActuated(), task, E);
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(key_of(kPaperTask, Vector3(0.2, std::nan(""), 0.2)), "tracking_point");
+  DofMask half = kPaperTask;
+  half(0) = 0.5;
+  EXPECT_EQ(key_of(half, kPaperE), "task");
 }
 
 TEST(Solutions, SelectByNameAndAuto) {
