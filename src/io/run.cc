@@ -64,7 +64,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
                      &pd, options.stop);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!r.finished()) r.message = sim.message();
-  r.metrics = ComputeMetrics(r.samples, r.dt, scenario.simulation.metrics_from);
+  r.metrics = ComputeMetrics(r.samples, r.dt, scenario.simulation.metrics_from,
+                             r.finished() ? LastSample::kFinalState : LastSample::kApplied);
   r.metrics.steps = sim.step_index();
   r.metrics.sim_time_s = sim.time();
   r.steps_per_second =

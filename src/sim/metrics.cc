@@ -7,7 +7,8 @@
 
 namespace handy {
 
-Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt, double from_s) {
+Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt, double from_s,
+                       LastSample last) {
   Metrics m;
   m.from_s = from_s;
   if (samples.empty()) return m;
@@ -17,6 +18,7 @@ Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt, double fro
   Vector3 max_e = Vector3::Zero(), sum_sq = Vector3::Zero();
   double max_psi = 0.0, max_phi = 0.0, max_theta = 0.0;
   size_t counted = 0;
+  const size_t applied = last == LastSample::kApplied ? n : n - 1;  // controls applied
   for (size_t i = 0; i < n; ++i) {
     const Sample& s = samples[i];
     if (s.t < from_s - 1e-9 * dt) continue;  // tolerant to t_k = k dt rounding
@@ -27,7 +29,7 @@ Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt, double fro
     max_psi = std::max(max_psi, std::abs(s.error(5)));
     max_phi = std::max(max_phi, std::abs(Ssa(s.eta(3))));
     max_theta = std::max(max_theta, std::abs(Ssa(s.eta(4))));
-    if (i + 1 < n && s.force.size() > 0) {  // forces applied over [t_i, t_i + dt)
+    if (i < applied && s.force.size() > 0) {  // forces applied over [t_i, t_i + dt)
       m.max_thruster_force_N = std::max(m.max_thruster_force_N, s.force.cwiseAbs().maxCoeff());
       m.thrust_effort_N2s += dt * s.force.squaredNorm();
     }

@@ -171,6 +171,16 @@ inline bool Simulator::Control(const EulerTrig& c, Sample* s, double dt) noexcep
   return true;
 }
 
+bool IsFinite(const Sample& s) noexcept {
+  const ControlOutput& c = s.control;
+  return std::isfinite(s.t) && s.eta.allFinite() && s.nu.allFinite() && s.ref.eta.allFinite() &&
+         s.ref.eta_dot.allFinite() && s.ref.eta_ddot.allFinite() &&
+         std::isfinite(s.ref.arc_length) && s.eta_E.allFinite() && s.error.allFinite() &&
+         c.u.allFinite() && c.tau.allFinite() && c.tau_c.allFinite() && c.nu_c.allFinite() &&
+         c.nu_c_dot.allFinite() && s.force.allFinite() && s.eta_measured.allFinite() &&
+         s.nu_measured.allFinite();
+}
+
 SimulationStatus Simulator::Step(Sample* s) noexcept {
   const Vector12& x = plant_.state();
   s->t = t_;
@@ -216,7 +226,12 @@ SimulationStatus Simulator::Run(std::vector<Sample>* log, void (*progress)(doubl
       return SimulationStatus::kInterrupted;
     }
     st = Step(&s);
-    if (log) log->push_back(s);
+    // A failing step's sample is kept when finite: it is the step that diverged, whose
+    // thrust the metrics count; a NaN of the controller's is not written anywhere.
+    if (log &&
+        (st == SimulationStatus::kRunning || st == SimulationStatus::kFinished || IsFinite(s))) {
+      log->push_back(s);
+    }
     if (progress && k_ % every == 0) progress(static_cast<double>(k_) / num_steps_, progress_data);
   }
   if (st == SimulationStatus::kFinished && log) {

@@ -1,5 +1,5 @@
-// ComputeMetrics on hand-made logs: peaks, RMS, effort with the last control excluded,
-// attitudes wrapped.
+// ComputeMetrics on hand-made logs: peaks, RMS, effort with the last control excluded (a
+// finished run) or counted (a failed one), attitudes wrapped.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,6 +46,19 @@ TEST(Metrics, PeaksRmsEffortAndFinalValues) {
   EXPECT_DOUBLE_EQ(m.thrust_effort_N2s, dt * (1.0 + 4.0) + dt * 9.0);
   EXPECT_EQ(m.final_e_y_m, 0.1);
   EXPECT_DOUBLE_EQ(m.final_e_psi_deg, Deg(0.05));
+}
+
+TEST(Metrics, AFailedRunCountsTheStepThatDiverged) {
+  // The log of a failed run ends with the step it failed on: its 100 N were applied over
+  // [1, 1.5) s and drove the divergence, so they count in the peak and the effort.
+  const double dt = 0.5;
+  const std::vector<Sample> log = {MakeSample(0.0, 0.1, -0.2, 0.0, 0.1, 0.2, 1.0, -2.0),
+                                   MakeSample(0.5, -0.3, 0.0, 0.4, -0.3, -0.1, 3.0, 0.0),
+                                   MakeSample(1.0, 0.0, 0.1, 0.0, 0.05, 0.3, 100.0, 0.0)};
+  const Metrics m = ComputeMetrics(log, dt, 0.0, LastSample::kApplied);
+  EXPECT_DOUBLE_EQ(m.max_thruster_force_N, 100.0);
+  EXPECT_DOUBLE_EQ(m.thrust_effort_N2s, dt * (1.0 + 4.0) + dt * 9.0 + dt * 1e4);
+  EXPECT_DOUBLE_EQ(m.max_abs_e_x_m, 0.3);  // the errors are the same either way
 }
 
 TEST(Metrics, AWindowFromSkipsTheStart) {

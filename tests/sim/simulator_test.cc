@@ -115,6 +115,10 @@ TEST(NumericalTrouble, NonFiniteThrustStopsWithTheTime) {
   EXPECT_NE(sim.message().find("t = 1.240 s"), std::string::npos) << sim.message();
   EXPECT_EQ(sim.step_index(), 124);
   EXPECT_TRUE(sim.state().allFinite());  // the bad thrust was never applied
+  // The log ends at the last applied step (t = 1.23 s), with no NaN in it.
+  ASSERT_EQ(log.size(), 124u);
+  EXPECT_DOUBLE_EQ(log.back().t, 1.23);
+  for (const Sample& s : log) ASSERT_TRUE(IsFinite(s)) << "t = " << s.t;
 }
 
 TEST(NumericalTrouble, NonFiniteStateStops) {
@@ -147,10 +151,16 @@ TEST(NumericalTrouble, PitchPastTheLimitStopsAtTheSingularity) {
   sc.eta0(4) = Rad(85.0);
   sc.nu0 << 0, 0, 0, 0, 1.0, 0;
   Simulator sim(*model, controller, *scan, sc);
-  EXPECT_EQ(sim.Run(nullptr), SimulationStatus::kSingularAttitude);
+  std::vector<Sample> log;
+  EXPECT_EQ(sim.Run(&log), SimulationStatus::kSingularAttitude);
   EXPECT_NE(sim.message().find("pitch"), std::string::npos) << sim.message();
   EXPECT_GT(std::abs(sim.state()(4)), Rad(89.0));
   EXPECT_LT(sim.time(), 0.2);
+  // The log ends with the step that crossed the limit (its start, finite, below the limit).
+  ASSERT_EQ(static_cast<long>(log.size()), sim.step_index());
+  EXPECT_DOUBLE_EQ(log.back().t, sim.time() - sc.dt);
+  EXPECT_TRUE(IsFinite(log.back()));
+  EXPECT_LT(std::abs(log.back().eta(4)), Rad(89.0));
 }
 
 TEST(NumericalTrouble, InitialPitchBeyondTheLimitIsAConfigError) {

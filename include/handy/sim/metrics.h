@@ -77,11 +77,17 @@ inline constexpr MetricField kMetricFields[] = {
     {"final_e_psi_deg", "final yaw error", "deg", 1.0, 2, &Metrics::final_e_psi_deg, 0u},
 };
 
+/// What the last sample of a log is: the final state of a finished run (its control computed
+/// there, not applied), or the step a failed or interrupted run ended on (applied).
+enum class LastSample { kFinalState, kApplied };
+
 /// Metrics of a log of samples t_0 .. t_N. The controls of samples 0 .. N-1 were applied
-/// over a step each; the last sample's control (computed at the final state) is not counted
-/// in the thrust peak and effort. RMS and peaks of errors, attitudes and thrust, and the
-/// effort, run over the samples with t >= from_s (all by default: from_s = 0 leaves out an
-/// initial transient when positive); steps, sim_time_s and the final errors are the run's.
-Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt, double from_s = 0.0);
+/// over a step each; the last sample's control is counted in the thrust peak and effort only
+/// when it was applied (`last`: a failed run's metrics count the step that diverged). RMS and peaks
+/// of errors, attitudes and thrust, and the effort, run over the samples with t >= from_s (all by
+/// default: from_s = 0 leaves out an initial transient when positive); steps, sim_time_s and the
+/// final errors are the run's.
+Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt, double from_s = 0.0,
+                       LastSample last = LastSample::kFinalState);
 
 }  // namespace handy

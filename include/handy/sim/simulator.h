@@ -77,6 +77,10 @@ struct Sample {
   Vector6 eta_measured = Vector6::Zero(), nu_measured = Vector6::Zero();
 };
 
+/// True when every number of the sample is finite (a failed run's log ends at its last such
+/// sample: its files hold no NaN or inf).
+bool IsFinite(const Sample& s) noexcept;
+
 class Simulator {
  public:
   /// `model` is the controller's vehicle and the plant's unless config.plant gives the plant
@@ -99,9 +103,11 @@ class Simulator {
   SimulationStatus Step(Sample* sample) noexcept;
   /// Runs to the end. If `log` is non-null it receives num_steps()+1 samples (the last one is
   /// the final state, with the control evaluated there but not applied); reserve it first to
-  /// avoid allocation. `progress` (may be null) is called about every 1% of the run. When
-  /// `stop` (may be null) is set, the run stops at the next step boundary: kInterrupted, with
-  /// the time in message() ("t = 1.000 s: interrupted").
+  /// avoid allocation. A run that fails ends its log with the step that failed (its control
+  /// applied over it), unless that sample holds a non-finite number (a NaN thrust or wrench):
+  /// then the log ends one sample before. `progress` (may be null) is called about every 1% of the
+  /// run. When `stop` (may be null) is set, the run stops at the next step boundary: kInterrupted,
+  /// with the time in message() ("t = 1.000 s: interrupted").
   SimulationStatus Run(std::vector<Sample>* log, void (*progress)(double fraction, void*) = nullptr,
                        void* progress_data = nullptr, const std::atomic<bool>* stop = nullptr);
 
