@@ -17,6 +17,12 @@ foreach(src ${HANDY_TEST_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE handy_testing GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${HANDY_WARNINGS})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 also flags std::string concatenations inlined into test bodies at -O3
+    # ("__builtin_memcpy pointer overflow between offset [2, ...]" in char_traits.h, PR 105651):
+    # a false positive, silenced in the tests only so HANDY_WERROR=ON builds them.
+    target_compile_options(${name} PRIVATE -Wno-array-bounds)
+  endif()
   if(HANDY_TEST_PCH_OWNER STREQUAL "")
     target_precompile_headers(${name} PRIVATE ${HANDY_TEST_PCH})
     set(HANDY_TEST_PCH_OWNER ${name})

@@ -289,8 +289,8 @@ TEST(Simulator, RunStopsAtTheStepBoundaryAfterAStopRequest) {
   Data data{&stop, &sim};
   std::vector<Sample> log;
   const auto at_37 = [](double, void* d) {
-    auto* data = static_cast<Data*>(d);
-    if (data->sim->step_index() == 37) data->stop->store(true);
+    auto* hook = static_cast<Data*>(d);
+    if (hook->sim->step_index() == 37) hook->stop->store(true);
   };
   EXPECT_EQ(sim.Run(&log, at_37, &data, &stop), SimulationStatus::kInterrupted);
   EXPECT_EQ(sim.step_index(), 37);
