@@ -103,14 +103,26 @@ std::string DrawText(const SweepUniform& u, const double* x) {
   return FlowText(YamlList(x, static_cast<int>(u.low.size())));
 }
 
-/// The run's overrides with the Monte Carlo values replaced by all low (or all high) bounds.
+/// The value of a drawn component x at level l: centre + l x (monte_carlo.levels), or x.
+double Leveled(const SweepMonteCarlo& mc, size_t u, size_t j, double level, double x) {
+  return mc.levels.empty() ? x : mc.Centre(u, j) + level * x;
+}
+
+/// The run's overrides with the Monte Carlo values replaced by all low (or all high) bounds;
+/// with levels, at the largest level.
 SweepRun AtBounds(const Sweep& sweep, const SweepRun& run, bool high) {
+  const SweepMonteCarlo& mc = sweep.monte_carlo;
+  const double level =
+      mc.levels.empty() ? 1.0 : *std::max_element(mc.levels.begin(), mc.levels.end());
   SweepRun r = run;
   size_t u = 0;
   for (size_t k = 0; k < r.overrides.size(); ++k) {
     if (r.override_origins[k].rfind("monte_carlo.", 0) != 0) continue;
-    const SweepUniform& p = sweep.monte_carlo.uniform[u++];
-    r.overrides[k] = p.key + "=" + DrawText(p, high ? p.high.data() : p.low.data());
+    const SweepUniform& p = mc.uniform[u];
+    std::vector<double> x = high ? p.high : p.low;
+    for (size_t j = 0; j < x.size(); ++j) x[j] = Leveled(mc, u, j, level, x[j]);
+    r.overrides[k] = p.key + "=" + DrawText(p, x.data());
+    ++u;
   }
   return r;
 }
@@ -166,6 +178,12 @@ size_t SweepMonteCarlo::Components() const {
   return n;
 }
 
+double SweepMonteCarlo::Centre(size_t u, size_t j) const {
+  for (const SweepCentre& c : centre)
+    if (c.key == uniform.at(u).key) return c.values.at(j);
+  return 0.0;
+}
+
 size_t Sweep::GridPoints() const {
   size_t n = 1;
   for (const SweepGridAxis& a : grid) n = CappedProduct(n, a.values.size());
@@ -206,6 +224,14 @@ Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_ove
                       sweep.name + "'");
   }
   sweep.description = r.String("description", "");
+  if (r.Has("success_max_error")) {
+    const YAML::Node n = r.Get("success_max_error");
+    double x = 0.0;
+    if (!ScalarNumber(n, &x) || !(x > 0.0)) {
+      throw r.Expected("success_max_error", "a number > 0 [m] (.inf: every finished run)", n);
+    }
+    sweep.success_max_error = x;
+  }
   const fs::path dir = fs::path(path).parent_path();
   const std::string base = r.String("base");
   sweep.base = fs::path(base).is_absolute() ? fs::path(base).lexically_normal().string()
@@ -306,6 +332,65 @@ Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_ove
       throw u.Error("", "expected at least one KEY: [low, high] to draw");
     }
     u.Done();
+    sweep.monte_carlo.common_draws = mc->Bool("common_draws", false);
+    if (mc->Has("levels")) {
+      const YAML::Node n = mc->Get("levels");
+      if (!n.IsSequence() || n.size() == 0) {
+        throw mc->Expected("levels", "a non-empty list of numbers >= 0 (the error levels)", n);
+      }
+      SweepGridAxis axis;
+      axis.key = "level";
+      axis.is_level = true;
+      axis.columns = {"level"};
+      for (size_t v = 0; v < n.size(); ++v) {
+        const std::string key = fmt::format("levels[{}]", v);
+        const double l = FiniteNumber(*mc, key, n[v], "a finite number >= 0 (an error level)");
+        if (l < 0.0) throw mc->Expected(key, "a finite number >= 0 (an error level)", n[v]);
+        const std::string text = YamlNumber(l).Scalar();
+        if (std::find(axis.values.begin(), axis.values.end(), text) != axis.values.end()) {
+          throw mc->Error(key, "duplicate level " + text);
+        }
+        sweep.monte_carlo.levels.push_back(l);
+        axis.values.push_back(text);
+        axis.cells.push_back({text});
+      }
+      for (const SweepGridAxis& a : sweep.grid) {
+        if (a.key == "level") {
+          throw mc->Error("levels", "the grid has a key 'level', the name of the levels' axis");
+        }
+      }
+      sweep.grid.push_back(std::move(axis));
+    }
+    if (auto c = mc->OptionalMap("centre")) {
+      if (sweep.monte_carlo.levels.empty()) {
+        throw mc->Error("centre", "only with monte_carlo.levels (the value at level 0)");
+      }
+      for (const auto& kv : c->node()) {
+        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+        const auto it =
+            std::find_if(sweep.monte_carlo.uniform.begin(), sweep.monte_carlo.uniform.end(),
+                         [&](const SweepUniform& p) { return p.key == key; });
+        if (it == sweep.monte_carlo.uniform.end()) {
+          throw c->Error(key, "expected a key of monte_carlo.uniform");
+        }
+        const YAML::Node n = c->Get(key);
+        SweepCentre centre;
+        centre.key = key;
+        const std::string what =
+            it->is_list
+                ? fmt::format("a list of {} finite numbers, as the key's bounds", it->low.size())
+                : "a finite number, as the key's bounds";
+        if (it->is_list) {
+          if (!n.IsSequence() || n.size() != it->low.size()) throw c->Expected(key, what, n);
+          for (size_t j = 0; j < n.size(); ++j)
+            centre.values.push_back(FiniteNumber(*c, fmt::format("{}[{}]", key, j), n[j], what));
+        } else {
+          centre.values.push_back(FiniteNumber(*c, key, n, what));
+        }
+        sweep.monte_carlo.centre.push_back(std::move(centre));
+      }
+      c->Done();
+    }
     mc->Done();
   }
   r.Done();
@@ -378,7 +463,12 @@ std::vector<SweepRun> ExpandSweep(const Sweep& sweep) {
       run.grid_choice[a] = p % sweep.grid[a].values.size();
       p /= sweep.grid[a].values.size();
     }
-    run.draws = SweepDraws(sweep.monte_carlo, i);
+    const SweepMonteCarlo& mc = sweep.monte_carlo;
+    if (!mc.levels.empty()) run.level = mc.levels[run.grid_choice.back()];
+    run.draws = SweepDraws(mc, mc.common_draws ? run.sample : i);
+    for (size_t u = 0, at = 0; u < mc.uniform.size(); ++u)
+      for (size_t j = 0; j < mc.uniform[u].low.size(); ++j, ++at)
+        run.draws[at] = Leveled(mc, u, j, run.level, run.draws[at]);
 
     auto add = [&run](std::string kv, std::string origin) {
       run.overrides.push_back(std::move(kv));
@@ -388,6 +478,7 @@ std::vector<SweepRun> ExpandSweep(const Sweep& sweep) {
     for (const std::string& kv : sweep.set) add(kv, "set");
     for (size_t a = 0; a < sweep.grid.size(); ++a) {
       const SweepGridAxis& axis = sweep.grid[a];
+      if (axis.is_level) continue;  // scales the draws, sets no key
       add(axis.key + "=" + axis.values[run.grid_choice[a]], "grid." + axis.key);
     }
     size_t at = 0;
@@ -523,6 +614,8 @@ std::string ResolvedSweepYaml(const Sweep& sweep) {
   YAML::Node n(YAML::NodeType::Map);
   n["name"] = sweep.name;
   n["description"] = sweep.description;
+  if (std::isfinite(sweep.success_max_error))
+    n["success_max_error"] = YamlNumber(sweep.success_max_error);
   n["base"] = fs::absolute(sweep.base).lexically_normal().string();
   YAML::Node set(YAML::NodeType::Map);
   for (const std::string& kv : sweep.set) {
@@ -532,6 +625,7 @@ std::string ResolvedSweepYaml(const Sweep& sweep) {
   n["set"] = set;
   YAML::Node grid(YAML::NodeType::Map);
   for (const SweepGridAxis& a : sweep.grid) {
+    if (a.is_level) continue;  // monte_carlo.levels
     YAML::Node values(YAML::NodeType::Sequence);
     for (const std::string& v : a.values) values.push_back(YAML::Load(v));
     values.SetStyle(YAML::EmitterStyle::Flow);
@@ -557,6 +651,20 @@ std::string ResolvedSweepYaml(const Sweep& sweep) {
       uniform[u.key] = bounds;
     }
     mc["uniform"] = uniform;
+    if (sweep.monte_carlo.common_draws) mc["common_draws"] = true;
+    if (!sweep.monte_carlo.levels.empty()) {
+      mc["levels"] = YamlList(sweep.monte_carlo.levels.data(),
+                              static_cast<int>(sweep.monte_carlo.levels.size()));
+      YAML::Node centre(YAML::NodeType::Map);
+      for (const SweepCentre& c : sweep.monte_carlo.centre) {
+        const SweepUniform& u =
+            *std::find_if(sweep.monte_carlo.uniform.begin(), sweep.monte_carlo.uniform.end(),
+                          [&](const SweepUniform& p) { return p.key == c.key; });
+        centre[c.key] = u.is_list ? YamlList(c.values.data(), static_cast<int>(c.values.size()))
+                                  : YamlNumber(c.values[0]);
+      }
+      if (centre.size() > 0) mc["centre"] = centre;
+    }
     n["monte_carlo"] = mc;
   } else {
     header += "# No monte_carlo: one run per grid point.\n";

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string_view>
 
 namespace handy::io {
@@ -127,6 +128,15 @@ size_t SweepQuantityIndex(std::string_view key) {
   throw std::invalid_argument("no sweep quantity " + std::string(key));
 }
 
+double SweepPercentile(const std::vector<double>& sorted, double p) {
+  if (sorted.empty() || !(p > 0.0 && p <= 100.0)) {
+    throw std::invalid_argument("SweepPercentile: a non-empty sample and p in (0, 100]");
+  }
+  const double n = static_cast<double>(sorted.size());
+  const size_t rank = static_cast<size_t>(std::ceil(p / 100.0 * n));  // 1-based, >= 1
+  return sorted[std::clamp<size_t>(rank, 1, sorted.size()) - 1];
+}
+
 std::vector<SweepGroup> SummarizeSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
                                        const SweepResult& result) {
   const size_t samples = sweep.SamplesPerPoint();
@@ -136,11 +146,18 @@ std::vector<SweepGroup> SummarizeSweep(const Sweep& sweep, const std::vector<Swe
     SweepGroup g;
     g.point = p;
     g.label = SweepGridLabel(sweep, runs[p * samples]);
-    std::vector<size_t> finished;
+    std::vector<size_t> finished, ranked;  // ranked: every run but the forbidden ones
+    const size_t xyz = SweepQuantityIndex("max_abs_e_xyz_mm");
     for (size_t i = p * samples; i < (p + 1) * samples && i < runs.size(); ++i) {
       ++g.runs;
-      if (result.runs[i].finished()) finished.push_back(i);
-      if (result.runs[i].forbidden) ++g.forbidden;
+      const SweepRunOutcome& o = result.runs[i];
+      if (o.finished()) finished.push_back(i);
+      if (o.forbidden) ++g.forbidden;
+      if (!o.forbidden) ranked.push_back(i);
+      // Success: finished, and the peak position error (mm) within success_max_error (m).
+      if (o.finished() && quantities[xyz].Value(o.metrics) <= 1e3 * sweep.success_max_error) {
+        ++g.succeeded;
+      }
     }
     g.finished = finished.size();
     for (const SweepQuantity& q : quantities) {
@@ -165,6 +182,18 @@ std::vector<SweepGroup> SummarizeSweep(const Sweep& sweep, const std::vector<Swe
           }
           s.stddev = std::sqrt(ss / static_cast<double>(s.count - 1));
         }
+      }
+      s.ranked = ranked.size();
+      if (s.ranked > 0) {
+        std::vector<double> x;
+        for (size_t i : ranked) {
+          x.push_back(result.runs[i].finished() ? q.Value(result.runs[i].metrics)
+                                                : std::numeric_limits<double>::infinity());
+        }
+        std::sort(x.begin(), x.end());
+        s.p05 = SweepPercentile(x, 5.0);
+        s.p50 = SweepPercentile(x, 50.0);
+        s.p95 = SweepPercentile(x, 95.0);
       }
       g.stats.push_back(s);
     }
@@ -252,7 +281,8 @@ std::string SweepSummaryMarkdown(const Sweep& sweep, const std::vector<SweepRun>
       "Each number is a peak over one run: errors of the tracking point E (e = eta_d - "
       "eta_E), the position error being the largest of the x, y and z peaks; roll is the "
       "vehicle's attitude. Mean, standard deviation (sample, n - 1), min and max are taken "
-      "over the finished runs of each group; `runs.csv` has every run.\n\n";
+      "over the finished runs of each group; the median and 95th percentile (nearest rank) "
+      "over all its runs, a failed run counted as infinite; `runs.csv` has every run.\n\n";
   const size_t xyz = SweepQuantityIndex("max_abs_e_xyz_mm");
   const size_t thrust = SweepQuantityIndex("max_thruster_force_N");
   md +=
@@ -270,13 +300,19 @@ std::string SweepSummaryMarkdown(const Sweep& sweep, const std::vector<SweepRun>
                       Num(t.stddev), Num(t.max), g.worst);
   }
   for (const SweepGroup& g : groups) {
-    md += fmt::format("\n## {}\n\n{} runs, {} finished.\n\n", g.label, g.runs, g.finished);
+    md += fmt::format("\n## {}\n\n{} runs, {} finished{}.\n\n", g.label, g.runs, g.finished,
+                      std::isfinite(sweep.success_max_error)
+                          ? fmt::format(", {} succeeded (peak position error <= {} mm)",
+                                        g.succeeded, Num(1e3 * sweep.success_max_error, 1))
+                          : "");
     if (g.finished == 0) continue;
-    md += "| quantity | mean | std | min | max |\n|---|---:|---:|---:|---:|\n";
+    md +=
+        "| quantity | mean | std | min | max | median | 95th pct |\n"
+        "|---|---:|---:|---:|---:|---:|---:|\n";
     for (size_t k = 0; k < quantities.size(); ++k) {
       const SweepStat& s = g.stats[k];
-      md += fmt::format("| {} | {} | {} | {} | {} |\n", quantities[k].label, Num(s.mean),
-                        Num(s.stddev), Num(s.min), Num(s.max));
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", quantities[k].label, Num(s.mean),
+                        Num(s.stddev), Num(s.min), Num(s.max), Num(s.p50), Num(s.p95));
     }
     md += fmt::format("\nWorst run: {} (peak position error {} mm):\n\n    {}\n", g.worst,
                       Num(PeakPositionErrorMm(result.runs[g.worst].metrics)),
@@ -331,6 +367,8 @@ std::string SweepSummaryJson(const Sweep& sweep, const std::vector<SweepRun>& ru
   j["monte_carlo_keys"] = Json::array();
   for (const SweepUniform& u : sweep.monte_carlo.uniform) j["monte_carlo_keys"].push_back(u.key);
   j["samples_per_point"] = sweep.SamplesPerPoint();
+  j["success_max_error_m"] =
+      std::isfinite(sweep.success_max_error) ? Json(sweep.success_max_error) : Json();
   j["cli_overrides"] = sweep.cli_overrides;
   j["runs"] = runs.size();
   j["finished"] = result.Finished();
@@ -352,6 +390,11 @@ std::string SweepSummaryJson(const Sweep& sweep, const std::vector<SweepRun>& ru
     gj["finished"] = g.finished;
     gj["failed"] = g.runs - g.finished - g.forbidden;
     if (g.forbidden > 0) gj["forbidden"] = g.forbidden;
+    gj["succeeded"] = g.succeeded;
+    gj["success_rate"] =
+        g.runs > g.forbidden
+            ? Json(static_cast<double>(g.succeeded) / static_cast<double>(g.runs - g.forbidden))
+            : Json();
     gj["stats"] = Json::object();
     for (size_t k = 0; k < quantities.size(); ++k) {
       const SweepStat& s = g.stats[k];
@@ -363,6 +406,15 @@ std::string SweepSummaryJson(const Sweep& sweep, const std::vector<SweepRun>& ru
         sj["std"] = s.stddev;
         sj["min"] = s.min;
         sj["max"] = s.max;
+      }
+      // JSON has no infinity: a percentile on a failed run is the string "inf".
+      auto percentile = [&](double x) { return std::isfinite(x) ? Json(x) : Json("inf"); };
+      if (s.ranked == 0) {
+        sj["p05"] = sj["p50"] = sj["p95"] = nullptr;
+      } else {
+        sj["p05"] = percentile(s.p05);
+        sj["p50"] = percentile(s.p50);
+        sj["p95"] = percentile(s.p95);
       }
       gj["stats"][quantities[k].key] = std::move(sj);
     }

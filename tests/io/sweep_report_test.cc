@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,58 @@ TEST(SweepSummary, MarkdownAndJsonNameTheWorstRunAndTheFailure) {
   const std::string json = SweepSummaryJson(f.sweep, f.runs, f.result);
   EXPECT_NE(json.find("\"max_abs_e_xyz_mm\""), std::string::npos);
   EXPECT_NE(json.find(ReproduceCommand(f.sweep, f.runs[2]).substr(0, 20)), std::string::npos);
+}
+
+TEST(SweepPercentile, NearestRankIsAlwaysOneOfTheValues) {
+  const std::vector<double> x = {1, 2, 3, 4};
+  EXPECT_EQ(SweepPercentile(x, 25.0), 1.0);  // ceil(1) = 1st
+  EXPECT_EQ(SweepPercentile(x, 26.0), 2.0);  // ceil(1.04) = 2nd
+  EXPECT_EQ(SweepPercentile(x, 50.0), 2.0);  // ceil(2) = 2nd: no mean of the middle two
+  EXPECT_EQ(SweepPercentile(x, 95.0), 4.0);  // ceil(3.8) = 4th
+  EXPECT_EQ(SweepPercentile(x, 100.0), 4.0);
+  std::vector<double> y(20);
+  for (size_t i = 0; i < y.size(); ++i) y[i] = static_cast<double>(i + 1);
+  EXPECT_EQ(SweepPercentile(y, 5.0), 1.0);    // ceil(1) = 1st of 20
+  EXPECT_EQ(SweepPercentile(y, 95.0), 19.0);  // ceil(19) = 19th
+  y.back() = INFINITY;                        // one failure in 20: not at the 95th
+  EXPECT_EQ(SweepPercentile(y, 95.0), 19.0);
+  y[18] = INFINITY;  // two: the 95th is a failure
+  EXPECT_EQ(SweepPercentile(y, 95.0), INFINITY);
+  EXPECT_THROW(SweepPercentile({}, 50.0), std::invalid_argument);
+  EXPECT_THROW(SweepPercentile(x, 0.0), std::invalid_argument);
+}
+
+TEST(SummarizeSweep, PercentilesCountAFailedRunAsInfiniteAndSuccessNeedsTheThreshold) {
+  Fixture f;
+  const size_t xyz = SweepQuantityIndex("max_abs_e_xyz_mm");
+  // Without a threshold, success is finishing.
+  std::vector<SweepGroup> groups = SummarizeSweep(f.sweep, f.runs, f.result);
+  EXPECT_EQ(groups[0].succeeded, 3u);
+  EXPECT_EQ(groups[1].succeeded, 1u);
+  // Point 0: peaks 3, 3, 6 mm (e_x 3 mm above e_y 1 and 2 mm).
+  EXPECT_EQ(groups[0].stats[xyz].ranked, 3u);
+  EXPECT_DOUBLE_EQ(groups[0].stats[xyz].p05, 3.0);
+  EXPECT_DOUBLE_EQ(groups[0].stats[xyz].p50, 3.0);
+  EXPECT_DOUBLE_EQ(groups[0].stats[xyz].p95, 6.0);
+  // Point 1: run 3 finished (4 mm), run 4 failed (+inf), run 5 forbidden (not ranked); the
+  // failed run's 500 mm up to its failure is not used.
+  EXPECT_EQ(groups[1].stats[xyz].ranked, 2u);
+  EXPECT_DOUBLE_EQ(groups[1].stats[xyz].p50, 4.0);
+  EXPECT_EQ(groups[1].stats[xyz].p95, INFINITY);
+  EXPECT_DOUBLE_EQ(groups[1].stats[xyz].max, 4.0);  // the mean and max stay the finished runs'
+  // Within 5 mm: runs 0, 1 and 3.
+  f.sweep.success_max_error = 0.005;
+  groups = SummarizeSweep(f.sweep, f.runs, f.result);
+  EXPECT_EQ(groups[0].succeeded, 2u);
+  EXPECT_EQ(groups[1].succeeded, 1u);
+  const std::string json = SweepSummaryJson(f.sweep, f.runs, f.result);
+  EXPECT_NE(json.find("\"success_max_error_m\": 0.005"), std::string::npos);
+  EXPECT_NE(json.find("\"p95\": \"inf\""), std::string::npos);       // JSON has no infinity
+  EXPECT_NE(json.find("\"success_rate\": 0.5"), std::string::npos);  // 1 of 2 not forbidden
+  const std::string md = SweepSummaryMarkdown(f.sweep, f.runs, f.result);
+  EXPECT_NE(md.find("2 succeeded (peak position error <= 5.0 mm)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 3.00 | 6.00 | 3.00 | 6.00 |"), std::string::npos)
+      << md;  // min max median 95th
 }
 
 }  // namespace

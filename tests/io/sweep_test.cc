@@ -6,6 +6,7 @@
 // statistics are those of runs.csv; bad sweeps are refused before anything runs, naming the
 // sweep file and the key, with exit code 2 and no output folder.
 #include "handy/io/sweep.h"
+#include "handy/io/builder.h"
 #include "handy/io/output_folder.h"
 #include "handy/io/sweep_report.h"
 
@@ -757,6 +758,219 @@ TEST(SweepCommand, DrawsTheFigure) {
   EXPECT_GT(fs::file_size(fs::path(out) / "figures" / "sweep.png"), 1000u);
   EXPECT_GT(fs::file_size(fs::path(out) / "figures" / "sweep.pdf"), 1000u);
 }
+
+// ---- error levels (monte_carlo.levels, centre, common_draws) and success -------------------
+
+const std::string kPlantBase = std::string(HANDY_SOURCE_DIR) + "/scenarios/paper-robustness.yaml";
+
+/// A sweep of the robustness base with the model-error keys of studies/sweep-robustness-model.yaml
+/// at levels 0, 0.1 and 0.5, over H_p and H_r.
+std::string LevelSweep(const std::string& extra = "", bool common = true) {
+  return fmt::format(
+      "name: levels\nbase: {}\nset: {{simulation.duration: 2}}\n{}"
+      "grid:\n  controller.solution: [roll, yaw]\n"
+      "monte_carlo:\n  samples: 3\n  seed: 5\n  common_draws: {}\n  levels: [0, 0.1, 0.5]\n"
+      "  uniform:\n"
+      "    plant.perturb.mass: [-1, 1]\n"
+      "    plant.perturb.added_mass: [[-1, -1, -1, -1, -1, -1], [1, 1, 1, 1, 1, 1]]\n"
+      "    plant.perturb.cg_offset: [[-0.01, -0.01, -0.01], [0.01, 0.01, 0.01]]\n"
+      "  centre:\n"
+      "    plant.perturb.mass: 1\n"
+      "    plant.perturb.added_mass: [1, 1, 1, 1, 1, 1]\n",
+      kPlantBase, extra, common ? "true" : "false");
+}
+
+TEST(SweepLevels, EachValueIsItsCentrePlusTheLevelTimesItsOwnDraw) {
+  TempDir dir;
+  const Sweep sweep = LoadSweep(WriteFile(dir.path() / "s.yaml", LevelSweep()));
+  // The levels are one more grid axis, the last, which sets no scenario key.
+  ASSERT_EQ(sweep.grid.size(), 2u);
+  EXPECT_EQ(sweep.grid[1].key, "level");
+  EXPECT_TRUE(sweep.grid[1].is_level);
+  EXPECT_EQ(sweep.grid[1].values, (std::vector<std::string>{"0", "0.1", "0.5"}));
+  EXPECT_EQ(sweep.GridPoints(), 6u);
+  const std::vector<SweepRun> runs = ExpandSweep(sweep);
+  ASSERT_EQ(runs.size(), 18u);
+  const double levels[] = {0.0, 0.1, 0.5};
+  const double centre[10] = {1, 1, 1, 1, 1, 1, 1, 0, 0, 0};  // mass, added mass, CG offset
+  for (const SweepRun& run : runs) {
+    const size_t level = run.point % 3;
+    EXPECT_EQ(run.grid_choice, (std::vector<size_t>{run.point / 3, level})) << run.index;
+    EXPECT_EQ(run.level, levels[level]);
+    // common_draws: sample s draws the same x at every grid point and level.
+    const std::vector<double> x = SweepDraws(sweep.monte_carlo, run.sample);
+    ASSERT_EQ(run.draws.size(), 10u);
+    for (size_t k = 0; k < 10; ++k) {
+      EXPECT_EQ(run.draws[k], centre[k] + levels[level] * x[k]) << run.index << " " << k;
+      const double half = k < 7 ? levels[level] : 0.01 * levels[level];  // [1 - l, 1 + l]
+      EXPECT_LE(std::abs(run.draws[k] - centre[k]), half) << run.index << " " << k;
+    }
+    if (level == 0) EXPECT_EQ(run.draws, std::vector<double>(centre, centre + 10));
+    for (const std::string& kv : run.overrides) EXPECT_NE(kv.rfind("level", 0), 0u) << kv;
+    EXPECT_EQ(run.override_origins.back(), "monte_carlo.uniform.plant.perturb.cg_offset");
+  }
+  // The same sample at another level is the same direction scaled, and H_p and H_r meet the
+  // same plants.
+  EXPECT_EQ(runs[0 * 3 + 2 * 3 + 1].draws, runs[1 * 9 + 2 * 3 + 1].draws);
+  EXPECT_NE(runs[2 * 3 + 1].draws, runs[2 * 3 + 2].draws);
+  // Without common_draws, run i draws from its index, as any sweep.
+  const Sweep own = LoadSweep(WriteFile(dir.path() / "own.yaml", LevelSweep("", false)));
+  const std::vector<SweepRun> own_runs = ExpandSweep(own);
+  const std::vector<double> x13 = SweepDraws(own.monte_carlo, 13);
+  EXPECT_EQ(own_runs[13].draws[0], 1.0 + own_runs[13].level * x13[0]);
+  EXPECT_NE(own_runs[13].draws, runs[13].draws);
+  // A run's overrides read back to the drawn doubles, bit for bit.
+  const Scenario s = LoadScenario(sweep.base, runs[17].overrides);
+  EXPECT_EQ(s.plant.perturb.mass, runs[17].draws[0]);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(s.plant.perturb.added_mass(k), runs[17].draws[1 + k]);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(s.plant.perturb.r_G_offset(k), runs[17].draws[7 + k]);
+  EXPECT_NO_THROW(ValidateSweep(sweep, runs));
+  // The resolved sweep gives the same runs.
+  const Sweep again =
+      LoadSweep(WriteFile(dir.path() / "r" / "sweep.yaml", ResolvedSweepYaml(sweep)));
+  const std::vector<SweepRun> runs2 = ExpandSweep(again);
+  ASSERT_EQ(runs2.size(), runs.size());
+  for (size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs2[i].overrides, runs[i].overrides) << i;
+  EXPECT_TRUE(again.monte_carlo.common_draws);
+}
+
+TEST(SweepLevels, ErrorsChangeThePlantOnlyTheControllersModelStaysTheScenarios) {
+  TempDir dir;
+  const Sweep sweep = LoadSweep(WriteFile(dir.path() / "s.yaml", LevelSweep()));
+  const std::vector<SweepRun> runs = ExpandSweep(sweep);
+  const BuiltScenario nominal = BuildScenario(LoadScenario(kBase));
+  const VehicleParams& rsm = nominal.model->params();
+  for (const size_t i : {size_t{4}, size_t{17}}) {  // H_p at level 0.1, H_r at level 0.5
+    const BuiltScenario b = BuildScenario(LoadScenario(sweep.base, runs[i].overrides));
+    // The controller's model is the scenario's vehicle, untouched.
+    const VehicleParams& model = b.model->params();
+    EXPECT_EQ(model.mass, rsm.mass) << i;
+    EXPECT_EQ(model.added_mass, rsm.added_mass) << i;
+    EXPECT_EQ(model.r_G, rsm.r_G) << i;
+    EXPECT_EQ(b.model->M(), nominal.model->M()) << i;
+    // The plant is perturbed by the run's draws.
+    ASSERT_TRUE(b.sim.plant) << i;
+    const VehicleParams& plant = b.sim.plant->params();
+    EXPECT_DOUBLE_EQ(plant.mass, rsm.mass * runs[i].draws[0]) << i;
+    for (int k = 0; k < 6; ++k)
+      EXPECT_DOUBLE_EQ(plant.added_mass(k), rsm.added_mass(k) * runs[i].draws[1 + k]) << i;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_DOUBLE_EQ(plant.r_G(k), rsm.r_G(k) + runs[i].draws[7 + k]) << i;
+    EXPECT_NE(plant.mass, rsm.mass) << i;
+  }
+}
+
+TEST(SweepLevels, LevelZeroIsTheNominalRunAndSuccessAndPercentilesAreThoseOfRunsCsv) {
+  TempDir dir;
+  // Success within 2 mm over 2 s: some runs of level 0.5 miss it (whichever they are, the
+  // counts must be those of runs.csv).
+  const std::string file =
+      WriteFile(dir.path() / "s.yaml", LevelSweep("success_max_error: 0.002\n"));
+  const Sweep sweep = LoadSweep(file);
+  EXPECT_EQ(sweep.success_max_error, 0.002);
+  const std::vector<SweepRun> runs = ExpandSweep(sweep);
+  const SweepResult result = RunSweep(sweep, runs, dir.path() / "out", {});
+  // Level 0 is the base scenario bit for bit (a factor 1 and an offset 0 change nothing).
+  for (const char* solution : {"roll", "yaw"}) {
+    const RunResult nominal = RunScenario(LoadScenario(
+        kPlantBase, {"simulation.duration=2", std::string("controller.solution=") + solution}));
+    const size_t first = std::string(solution) == "roll" ? 0 : 9;
+    for (size_t i = first; i < first + 3; ++i) {
+      EXPECT_EQ(result.runs[i].metrics.max_abs_e_y_m, nominal.metrics.max_abs_e_y_m) << i;
+      EXPECT_EQ(result.runs[i].metrics.thrust_effort_N2s, nominal.metrics.thrust_effort_N2s) << i;
+    }
+  }
+  const Table t(ReadFile(dir.path() / "out" / "runs.csv"));
+  const nlohmann::json j = ReadJson(dir.path() / "out" / "summary.json");
+  EXPECT_EQ(j["success_max_error_m"], 0.002);
+  EXPECT_EQ(j["grid_keys"], nlohmann::json::array({"controller.solution", "level"}));
+  ASSERT_EQ(j["groups"].size(), 6u);
+  size_t missed = 0;
+  for (size_t g = 0; g < 6; ++g) {
+    const nlohmann::json& group = j["groups"][g];
+    EXPECT_EQ(group["values"]["level"], sweep.grid[1].values[g % 3]);
+    size_t succeeded = 0;
+    std::vector<double> peak, yaw;
+    for (size_t i = 3 * g; i < 3 * g + 3; ++i) {
+      EXPECT_EQ(t.Num(i, "level"), runs[i].level);
+      const bool finished = t.At(i, "status") == "finished";
+      const double e = 1e3 * std::max({t.Num(i, "max_abs_e_x_m"), t.Num(i, "max_abs_e_y_m"),
+                                       t.Num(i, "max_abs_e_z_m")});
+      succeeded += finished && e <= 2.0;
+      peak.push_back(finished ? e : INFINITY);
+      yaw.push_back(finished ? t.Num(i, "max_abs_e_psi_deg") : INFINITY);
+    }
+    missed += 3 - succeeded;
+    EXPECT_EQ(group["succeeded"], succeeded) << g;
+    EXPECT_DOUBLE_EQ(group["success_rate"].get<double>(), succeeded / 3.0) << g;
+    // Nearest rank of 3 runs: 5th -> the 1st, median -> the 2nd, 95th -> the 3rd.
+    for (auto [key, x] :
+         {std::pair{"max_abs_e_xyz_mm", peak}, std::pair{"max_abs_e_psi_deg", yaw}}) {
+      std::sort(x.begin(), x.end());
+      const nlohmann::json& s = group["stats"][key];
+      const auto number = [](const nlohmann::json& v) {
+        return v.is_string() ? (v == "inf" ? INFINITY : NAN) : v.get<double>();
+      };
+      EXPECT_EQ(number(s["p05"]), x[0]) << g << key;
+      EXPECT_EQ(number(s["p50"]), x[1]) << g << key;
+      EXPECT_EQ(number(s["p95"]), x[2]) << g << key;
+    }
+  }
+  EXPECT_GT(missed, 0u) << "the threshold never bit: the success test checks nothing";
+  EXPECT_LT(missed, 18u) << "no run succeeded: the success test checks nothing";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Levels, BadSweepFile,
+    ::testing::Values(
+        BadSweep{"a negative level",
+                 ShortSweep("monte_carlo: {samples: 2, levels: [0, -0.1], uniform: "
+                            "{environment.current.speed: [0, 0.1]}}\n"),
+                 "SWEEP: monte_carlo.levels[1]: expected a finite number >= 0 (an error level), "
+                 "got -0.1"},
+        BadSweep{"a level that is not a number",
+                 ShortSweep("monte_carlo: {samples: 2, levels: [low], uniform: "
+                            "{environment.current.speed: [0, 0.1]}}\n"),
+                 "SWEEP: monte_carlo.levels[0]: expected a finite number >= 0"},
+        BadSweep{"no levels",
+                 ShortSweep("monte_carlo: {samples: 2, levels: [], uniform: "
+                            "{environment.current.speed: [0, 0.1]}}\n"),
+                 "SWEEP: monte_carlo.levels: expected a non-empty list of numbers >= 0"},
+        BadSweep{"a duplicate level",
+                 ShortSweep("monte_carlo: {samples: 2, levels: [0.1, 0.1], uniform: "
+                            "{environment.current.speed: [0, 0.1]}}\n"),
+                 "SWEEP: monte_carlo.levels[1]: duplicate level 0.1"},
+        BadSweep{"a centre without levels",
+                 ShortSweep("monte_carlo: {samples: 2, centre: {environment.current.speed: 0}, "
+                            "uniform: {environment.current.speed: [0, 0.1]}}\n"),
+                 "SWEEP: monte_carlo.centre: only with monte_carlo.levels"},
+        BadSweep{"a centre of a key not drawn",
+                 ShortSweep("monte_carlo: {samples: 2, levels: [1], centre: {trajectory.speed: 0}, "
+                            "uniform: {environment.current.speed: [0, 0.1]}}\n"),
+                 "SWEEP: monte_carlo.centre.trajectory.speed: expected a key of "
+                 "monte_carlo.uniform"},
+        BadSweep{
+            "a centre of the wrong length",
+            ShortSweep("monte_carlo: {samples: 2, levels: [1], centre: {initial.E_offset: "
+                       "[0, 0]}, uniform: {initial.E_offset: [[0, 0, 0], [0.1, 0.1, 0.1]]}}\n"),
+            "SWEEP: monte_carlo.centre.initial.E_offset: expected a list of 3 finite numbers"},
+        BadSweep{"a grid key named level beside levels",
+                 ShortSweep("grid: {level: [1]}\nmonte_carlo: {samples: 2, levels: [1], uniform: "
+                            "{environment.current.speed: [0, 0.1]}}\n"),
+                 "SWEEP: monte_carlo.levels: the grid has a key 'level'"},
+        BadSweep{"the largest level takes a value out of range",
+                 ShortSweep("monte_carlo: {samples: 2, levels: [0, 2], centre: "
+                            "{environment.current.speed: 0.1}, uniform: "
+                            "{environment.current.speed: [-0.1, 0.1]}}\n"),
+                 "SWEEP: monte_carlo.uniform.environment.current.speed: expected a number >= 0 "
+                 "[m/s], got -0.1 (every Monte Carlo key at its low bound"},
+        BadSweep{"common_draws not a bool",
+                 ShortSweep("monte_carlo: {samples: 2, common_draws: sometimes, uniform: "
+                            "{environment.current.speed: [0, 0.1]}}\n"),
+                 "SWEEP: monte_carlo.common_draws: expected"},
+        BadSweep{"success_max_error not > 0",
+                 ShortSweep("success_max_error: 0\ngrid: {trajectory.speed: [0.2]}\n"),
+                 "SWEEP: success_max_error: expected a number > 0 [m]"}));
 
 }  // namespace
 }  // namespace handy::io

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ struct SweepGridAxis {
   std::vector<std::string> columns;
   /// cells[v][c]: the text of column c for value v.
   std::vector<std::vector<std::string>> cells;
+  /// The axis of monte_carlo.levels (key "level", always last): it sets no scenario key, it
+  /// scales the draws (SweepMonteCarlo::levels).
+  bool is_level = false;
 };
 
 /// One `monte_carlo.uniform:` key: each component drawn uniformly in [low, high].
@@ -52,11 +56,29 @@ struct SweepUniform {
   std::vector<std::string> Columns() const;
 };
 
+/// One `monte_carlo.centre:` entry (with levels only): the value a key takes at level 0.
+struct SweepCentre {
+  std::string key;             ///< a monte_carlo.uniform key
+  std::vector<double> values;  ///< one per component of the key's draw
+};
+
 struct SweepMonteCarlo {
   size_t samples = 0;  ///< draws per grid point; 0: no Monte Carlo
   uint64_t seed = 1;
   std::vector<SweepUniform> uniform;
+  /// Error levels l (>= 0, distinct; empty: none). With levels, the sweep has one more grid
+  /// axis, "level", after the grid's keys, and the value a uniform key takes at level l is
+  /// centre + l x, x drawn uniformly in [low, high] and centre from `centre` (0 by default):
+  /// at level l, a factor with centre 1 and bounds [-1, 1] lies in [1 - l, 1 + l].
+  std::vector<double> levels;
+  std::vector<SweepCentre> centre;  ///< in file order; keys without an entry have centre 0
+  /// Common random numbers: sample s of every grid point (and level) draws the same x, from
+  /// std::seed_seq{seed, s} instead of {seed, index}, so that grid points differ only by
+  /// their values and levels only by l.
+  bool common_draws = false;
   size_t Components() const;  ///< numbers drawn per run
+  /// The centre of component j of uniform key u (0 without a `centre` entry).
+  double Centre(size_t u, size_t j) const;
 };
 
 struct Sweep {
@@ -68,6 +90,10 @@ struct Sweep {
   std::vector<SweepGridAxis> grid;  ///< in file order; the last key varies fastest
   SweepMonteCarlo monte_carlo;
   std::vector<std::string> cli_overrides;  ///< --set of the command line, applied last
+  /// [m] A run succeeds when it finished and its peak position error of E (the largest of
+  /// the x, y and z peaks, from simulation.metrics_from on) is at most this; +inf: when it
+  /// finished (`success_max_error`, SweepGroup::succeeded).
+  double success_max_error = std::numeric_limits<double>::infinity();
 
   size_t GridPoints() const;       ///< product of the grid's value counts (1 without a grid)
   size_t SamplesPerPoint() const;  ///< monte_carlo.samples (1 without Monte Carlo)
@@ -79,8 +105,11 @@ struct SweepRun {
   size_t index = 0;
   size_t point = 0;                 ///< grid point (0 without a grid)
   size_t sample = 0;                ///< Monte Carlo sample within the point
-  std::vector<size_t> grid_choice;  ///< the value index of each grid axis
-  std::vector<double> draws;        ///< the Monte Carlo numbers, keys in file order, flattened
+  std::vector<size_t> grid_choice;  ///< the value index of each grid axis (the level's last)
+  double level = 1.0;               ///< the error level l (1 without monte_carlo.levels)
+  /// The Monte Carlo values applied, keys in file order, flattened: the draws x, or with
+  /// levels centre + l x.
+  std::vector<double> draws;
   /// KEY=VALUE overrides in the order they apply (the first sets the scenario name).
   std::vector<std::string> overrides;
   /// Where each override came from, parallel to `overrides`: "name", "set", "grid.KEY",
@@ -97,7 +126,9 @@ Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_ove
 
 /// The Monte Carlo numbers of run `index` (empty without Monte Carlo): a std::mt19937_64
 /// seeded with std::seed_seq{seed, index} (32-bit halves), then for each uniform key in file
-/// order and each component std::uniform_real_distribution<double>(low, high).
+/// order and each component std::uniform_real_distribution<double>(low, high). These are the
+/// draws x before any level (ExpandSweep applies centre + l x); with common_draws, pass the
+/// sample instead of the index.
 std::vector<double> SweepDraws(const SweepMonteCarlo& monte_carlo, size_t index);
 
 /// Every run of the sweep, in index order: grid points in the cartesian product's order (the

@@ -13,14 +13,26 @@
 
 namespace handy::io {
 
-/// Statistics of one quantity over the finished runs of a group (count 0: all zero).
+/// Statistics of one quantity over the runs of a group: mean, std, min and max over the
+/// finished runs (count 0: all zero); the percentiles over every run that was to be simulated
+/// (not the forbidden ones), a run that did not finish counted as +inf, so that failures are
+/// not hidden (ranked 0: all zero).
 struct SweepStat {
   size_t count = 0;
   double mean = 0.0;
   double stddev =
       0.0;  ///< sample standard deviation, sqrt(sum (x - mean)^2 / (n - 1)); 0 for n = 1
   double min = 0.0, max = 0.0;
+  size_t ranked = 0;  ///< runs in the percentiles (finished and failed)
+  /// Nearest-rank percentiles (SweepPercentile): 5th, median, 95th; +inf when the rank falls
+  /// on a run that did not finish.
+  double p05 = 0.0, p50 = 0.0, p95 = 0.0;
 };
+
+/// The nearest-rank p-th percentile of `sorted` (ascending, not empty; p in (0, 100]): the
+/// smallest value with at least p % of the values at or below it, sorted[ceil(p n / 100) - 1].
+/// Always one of the values (+inf included), so no interpolation meets an infinity.
+double SweepPercentile(const std::vector<double>& sorted, double p);
 
 /// The quantities summarised per group: the key in summary.json, the label in summary.md,
 /// and the value of a run (in the unit of the key's suffix).
@@ -44,6 +56,8 @@ struct SweepGroup {
   size_t point = 0;
   std::string label;  ///< "trajectory.speed=0.15, controller.solution=roll", or "all runs"
   size_t runs = 0, finished = 0;
+  /// Finished runs whose peak position error is at most Sweep::success_max_error.
+  size_t succeeded = 0;
   size_t forbidden = 0;  ///< runs whose E a design rule forbids (SweepOptions::report_forbidden)
   std::vector<SweepStat> stats;  ///< parallel to SweepQuantities()
   bool has_worst = false;        ///< false when no run finished
@@ -66,11 +80,13 @@ std::string RunsCsv(const Sweep& sweep, const std::vector<SweepRun>& runs,
 /// its reproduction command; the failed runs' messages.
 std::string SweepSummaryMarkdown(const Sweep& sweep, const std::vector<SweepRun>& runs,
                                  const SweepResult& result);
-/// The same as JSON: {"sweep", "description", "sweep_file", "base", "grid_keys",
-/// "monte_carlo_keys", "runs", "finished", "failed", "wall_time_s", "runs_per_second", "jobs",
-/// "groups": [{"point", "values", "label", "runs", "finished", "failed", "stats": {KEY: {"mean",
-/// "std", "min", "max"}}, "worst": {"index", "max_abs_e_xyz_mm", "overrides", "command"}}],
-/// "worst", "failures": [{"index", "message"}]}.
+/// The same as JSON: {"sweep", "description", "sweep_file", "base", "grid_keys" ("level" last
+/// with monte_carlo.levels), "monte_carlo_keys", "success_max_error_m" (null: +inf), "runs",
+/// "finished", "failed", "wall_time_s", "runs_per_second", "jobs", "groups": [{"point",
+/// "values", "label", "runs", "finished", "failed", "succeeded", "success_rate", "stats": {KEY:
+/// {"mean", "std", "min", "max", "p05", "p50", "p95"}}, "worst": {"index", "max_abs_e_xyz_mm",
+/// "overrides", "command"}}], "worst", "failures": [{"index", "message"}]}. JSON has no
+/// infinity: a percentile that is +inf (a failed run) is written as the string "inf".
 std::string SweepSummaryJson(const Sweep& sweep, const std::vector<SweepRun>& runs,
                              const SweepResult& result);
 /// "trajectory.speed=0.15, controller.solution=roll" (the grid values of a run), or "all runs".
