@@ -28,6 +28,7 @@ namespace fs = std::filesystem;
 struct SweepCommandOptions {
   std::string sweep;
   std::string out;
+  std::string resume;  ///< --resume DIR: complete that folder
   std::vector<std::string> overrides;
   bool force = false;
   int jobs = 2;
@@ -82,11 +83,14 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   const io::Sweep sweep = io::LoadSweep(o.sweep, o.overrides);
   const std::vector<io::SweepRun> runs = io::ExpandSweep(sweep);
   io::ValidateSweep(sweep, runs);
-  const fs::path out = o.out.empty() ? fs::path("out") / sweep.name : fs::path(o.out);
+  const fs::path out = !o.resume.empty() ? fs::path(o.resume)
+                       : o.out.empty()   ? fs::path("out") / sweep.name
+                                         : fs::path(o.out);
 
   io::SweepOptions options;
   options.jobs = o.jobs;
   options.force = o.force;
+  options.resume = !o.resume.empty();
   SweepProgress progress(sweep.name);
   if (!o.quiet) {
     options.progress = [&progress](size_t done, size_t total, double elapsed) {
@@ -96,6 +100,16 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   io::InstallStopHandlers();  // SIGINT, SIGTERM: keep the finished runs, stop the others
   options.stop = io::StopFlag();
   const io::SweepResult result = io::RunSweep(sweep, runs, out, options);
+  if (result.already_complete) {
+    std::printf("sweep %s: %s is complete (%zu runs); nothing to run\n", sweep.name.c_str(),
+                out.c_str(), result.runs.size());
+    return kExitOk;
+  }
+  if (options.resume && !o.quiet) {
+    std::printf("sweep %s: resumed %s: %zu of %zu runs were done, %zu run now\n",
+                sweep.name.c_str(), out.c_str(), result.resumed, runs.size(),
+                runs.size() - result.resumed);
+  }
   if (result.interrupted) {
     PrintError(
         fmt::format("sweep {} interrupted by {}: {} keeps the {} of {} runs that had "
@@ -137,15 +151,25 @@ void RegisterSweepCommand(CommandSet& commands) {
                   "override a scenario key in every run, KEY=VALUE with VALUE in YAML "
                   "(repeatable; applied last, after the grid and the draws)")
       ->allow_extra_args(false);
-  cmd->add_flag("--force,-f", o->force,
-                "replace an output folder that handy wrote (once all runs are done)");
+  CLI::Option* force = cmd->add_flag(
+      "--force,-f", o->force,
+      "replace an output folder that handy wrote (moved aside, removed once all runs are done)");
+  cmd->add_option("--resume", o->resume,
+                  "complete the folder DIR of an interrupted or killed run of the same sweep: "
+                  "only the runs without a row in DIR/runs.csv run")
+      ->check(NonEmpty("a folder path"))
+      ->excludes(force)
+      ->excludes("--out");
   cmd->add_option("--jobs,-j", o->jobs, "runs simulated at the same time (threads), default 2");
   cmd->add_flag("--no-plots", o->no_plots, "do not call scripts/plot_sweep.py");
   cmd->add_flag("--quiet,-q", o->quiet, "print no progress and no summary (paths and errors only)");
   cmd->footer(
       "Example:\n"
       "  handy sweep studies/sweep-hr-speed-current.yaml --out out/sweep --force --jobs 2\n"
+      "  handy sweep studies/sweep-hr-speed-current.yaml --resume out/sweep   # after a kill\n"
       "A run that fails numerically is a row with status failed in runs.csv, not an error.\n"
+      "Each run's row is on disk as soon as it ends: a killed sweep loses only the runs in "
+      "flight, and --resume runs them.\n"
       "Exit codes: 0 done, 1 I/O error or the figure failed (the tables are written), 2 bad "
       "input (nothing run or written), 130 / 143 interrupted by SIGINT / SIGTERM (the runs that "
       "had ended are kept).");

@@ -122,16 +122,7 @@ bool ProcessIsAlive(long pid) {
   return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 }
 
-void WriteMarker(const fs::path& folder, const char* state) {
-  std::ofstream out(folder / kOutputMarker, std::ios::binary);
-  out << "# Written by handy: 'handy ... --force' may replace this folder (docs/configuration.md,\n"
-         "# \"Output folders\"). Delete this file to keep handy from ever replacing it.\n"
-      << "written_by: handy " << kVersion << "\n"
-      << "pid: " << ::getpid() << "\n"
-      << "state: " << state << "\n";
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + (folder / kOutputMarker).string());
-}
+void WriteMarker(const fs::path& folder, const char* state) { WriteOutputMarker(folder, state); }
 
 bool HoldsMarker(const fs::path& folder) {
   std::error_code ec;
@@ -165,6 +156,31 @@ InputError NotHandys(const fs::path& target) {
 }
 
 }  // namespace
+
+void WriteOutputMarker(const fs::path& folder, const std::string& state, bool resumable) {
+  // Written beside and renamed over the old one, so that a kill never leaves half a marker.
+  const fs::path tmp = folder / (std::string(kOutputMarker) + ".tmp");
+  std::ofstream out(tmp, std::ios::binary);
+  out << "# Written by handy: 'handy ... --force' may replace this folder (docs/configuration.md,\n"
+         "# \"Output folders\"). Delete this file to keep handy from ever replacing it.\n"
+      << "written_by: handy " << kVersion << "\n"
+      << "pid: " << ::getpid() << "\n"
+      << "state: " << state << "\n";
+  if (resumable) out << "resumable: yes\n";
+  out.close();
+  std::error_code ec;
+  if (out) fs::rename(tmp, folder / kOutputMarker, ec);
+  if (!out || ec) throw std::runtime_error("cannot write " + (folder / kOutputMarker).string());
+}
+
+std::string OutputMarkerValue(const fs::path& folder, const std::string& key) {
+  std::ifstream in(folder / kOutputMarker, std::ios::binary);
+  std::string line;
+  const std::string prefix = key + ": ";
+  while (std::getline(in, line))
+    if (line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
+  return "";
+}
 
 bool IsFolderName(const std::string& name) {
   if (name.empty() || name.size() > 64 || name[0] == '.' || name[0] == '-') return false;
@@ -222,6 +238,7 @@ int RemoveStaleStagingFolders(const fs::path& parent) {
     if (ProcessIsAlive(std::stol(m[3].str()))) continue;
     std::error_code e2;
     if (!fs::is_directory(it->symlink_status(e2)) || !HoldsMarker(it->path())) continue;
+    if (OutputMarkerValue(it->path(), "resumable") == "yes") continue;  // --resume completes it
     // A replaced folder is removed only once its replacement is in place.
     if (m[2] == "old" && !fs::exists(parent / m[1].str(), e2)) continue;
     if (fs::remove_all(it->path(), e2) != static_cast<std::uintmax_t>(-1) && !e2) ++removed;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <system_error>
@@ -22,6 +23,7 @@
 #include "handy/io/yaml_reader.h"
 
 #include "batch_common.h"
+#include "sweep_folder.h"
 
 namespace handy::io {
 namespace {
@@ -31,7 +33,6 @@ using detail::KeyUnder;
 using detail::Normalized;
 using detail::OverrideKey;
 using detail::SetOverrides;
-using detail::WriteText;
 
 namespace fs = std::filesystem;
 
@@ -518,95 +519,123 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
     throw std::invalid_argument("RunSweep: the runs of ExpandSweep(sweep) expected");
   }
   const fs::path out_dir = Normalized(out_dir_in);
-  CheckOutputFolder(out_dir, options.force);  // refuse before the runs, not after
-  const auto start = std::chrono::steady_clock::now();
-
-  // Everything goes into a staging folder that replaces out_dir at the end.
-  StagedFolder staged(out_dir, options.force);
-  const fs::path& staging = staged.path();
+  detail::SweepFolderInfo info;
+  info.sweep_file = sweep.file;
+  info.base = sweep.base;
+  info.cli_overrides = sweep.cli_overrides;
+  info.runs = runs.size();
 
   SweepResult result;
   result.out_dir = out_dir;
   result.runs.resize(runs.size());
+  std::vector<size_t> todo;                 // the runs this call runs, in index order
+  std::vector<char> ended(runs.size(), 0);  // per run: it has a row (finished or failed)
+  // Refused before any run, not after: a bad folder, another sweep's, one being written.
+  std::optional<detail::SweepFolder> folder;
+  if (options.resume) {
+    detail::SweepRows previous;
+    folder.emplace(detail::SweepFolder::Resume(out_dir, sweep, runs, info, &previous));
+    for (size_t i = 0; i < runs.size(); ++i) {
+      if (previous.outcomes[i]) {
+        result.runs[i] = std::move(*previous.outcomes[i]);
+        ended[i] = 1;
+        ++result.resumed;
+      } else {
+        todo.push_back(i);
+      }
+    }
+    if (folder->complete()) {
+      result.already_complete = true;
+      return result;
+    }
+  } else {
+    folder.emplace(detail::SweepFolder::Create(out_dir, options.force, sweep, info));
+    todo.resize(runs.size());
+    for (size_t i = 0; i < runs.size(); ++i) todo[i] = i;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  TestPause("sweep-start");  // tests/app/sweep_resume_test.cc kills the sweep here
   std::mutex progress_mutex;
   size_t done = 0;
-  std::vector<char> ended(runs.size(), 0);  // per run: finished or failed (not interrupted)
+  std::atomic<bool> write_failed{false};
 
   // Each run loads and builds its own scenario, model, controller and simulator: runs share
   // nothing mutable, and a run's outcome does not depend on which thread ran it.
-  result.jobs = static_cast<int>(detail::ForEachIndex(runs.size(), options.jobs, [&](size_t i) {
-    if (options.stop && options.stop->load()) return;  // interrupted: start nothing new
+  result.jobs = static_cast<int>(detail::ForEachIndex(todo.size(), options.jobs, [&](size_t k) {
+    if ((options.stop && options.stop->load()) || write_failed.load()) return;  // start nothing
+    const size_t i = todo[k];
+    SweepRunOutcome& o = result.runs[i];
+    try {
+      Scenario scenario = LoadScenario(sweep.base, runs[i].overrides);
+      scenario.batch_run = runs[i].index;  // its own noise seed
+      RunOptions run_options;
+      run_options.resolved_yaml = false;  // no run folder is written
+      run_options.stop = options.stop;
+      RunResult r = RunScenario(scenario, run_options);
+      o.metrics = r.metrics;
+      r.samples.clear();  // the timeseries is not kept: free it now
+      r.samples.shrink_to_fit();
+      o.simulated = true;
+      o.status = r.status;
+      o.message = r.message;
+      o.solution = r.solution;
+      o.wall_time_s = r.wall_time_s;
+      o.steps_per_second = r.steps_per_second;
+    } catch (const InputError& e) {
+      // The builder throws a design rule broken by E before anything is simulated.
+      o.forbidden = options.report_forbidden && IsForbiddenTrackingPoint(e);
+      o.message = o.forbidden ? e.message() : e.what();
+    } catch (const std::exception& e) {
+      o.message = e.what();
+    } catch (...) {
+      o.message = "unknown error";
+    }
+    if (o.simulated && o.status == SimulationStatus::kInterrupted) return;  // not a row
+    // On disk before it counts as done: a kill from now on keeps it.
+    if (!folder->Append(RunsCsvRow(sweep, runs[i], o))) {
+      write_failed = true;
+      return;
+    }
+    ended[i] = 1;
+    size_t rows = 0;
     {
-      SweepRunOutcome& o = result.runs[i];
-      try {
-        Scenario scenario = LoadScenario(sweep.base, runs[i].overrides);
-        scenario.batch_run = runs[i].index;  // its own noise seed
-        RunOptions run_options;
-        run_options.resolved_yaml = false;  // no run folder is written
-        run_options.stop = options.stop;
-        RunResult r = RunScenario(scenario, run_options);
-        o.metrics = r.metrics;
-        r.samples.clear();  // the timeseries is not kept: free it now
-        r.samples.shrink_to_fit();
-        o.simulated = true;
-        o.status = r.status;
-        o.message = r.message;
-        o.solution = r.solution;
-        o.wall_time_s = r.wall_time_s;
-        o.steps_per_second = r.steps_per_second;
-      } catch (const InputError& e) {
-        // The builder throws a design rule broken by E before anything is simulated.
-        o.forbidden = options.report_forbidden && IsForbiddenTrackingPoint(e);
-        o.message = o.forbidden ? e.message() : e.what();
-      } catch (const std::exception& e) {
-        o.message = e.what();
-      } catch (...) {
-        o.message = "unknown error";
-      }
-      if (o.simulated && o.status == SimulationStatus::kInterrupted) return;  // not a row
-      ended[i] = 1;
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      rows = ++done;
       if (options.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
         options.progress(
-            ++done, runs.size(),
+            done, todo.size(),
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
-      TestPause("row");  // tests/app/signals_test.cc signals the sweep here
+    }
+    TestPause("row");  // tests/app/signals_test.cc signals the sweep here (its first row)
+    if (TestPauseSet(fmt::format("row-{}", rows).c_str())) {
+      TestPause(fmt::format("row-{}", rows).c_str());  // tests kill it after its N-th row
     }
   }));
   result.jobs = std::max(result.jobs, 1);
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (write_failed) {
+    // The rows on disk stay: --resume completes the folder once the cause is fixed.
+    throw std::runtime_error(folder->error() + " (the sweep stopped; '--resume " +
+                             out_dir.string() + "' completes it)");
+  }
 
   if (options.stop && options.stop->load()) {
-    // Keep what is done: the rows of the runs that ended, in a folder marked interrupted (not
-    // a staging folder: never removed as stale).
-    std::vector<SweepRun> kept_runs;
-    SweepResult kept = result;
-    kept.runs.clear();
-    for (size_t i = 0; i < runs.size(); ++i) {
-      if (!ended[i]) continue;
-      kept_runs.push_back(runs[i]);
-      kept.runs.push_back(result.runs[i]);
-    }
+    // Keep what is done: runs.csv holds the rows of the runs that ended, in the order they
+    // ended; the folder is marked interrupted and resumable.
     result.interrupted = true;
-    result.kept = kept_runs.size();
-    WriteText(staging / "runs.csv", RunsCsv(sweep, kept_runs, kept));
-    WriteText(staging / "summary.md",
-              fmt::format("# Sweep {}: interrupted\n\nThe sweep was interrupted after {} of {} "
-                          "runs had ended; runs.csv holds those runs only (its index column "
-                          "says which), and no statistics were computed.\n",
-                          sweep.name, kept_runs.size(), runs.size()));
-    WriteText(staging / "sweep.yaml", ResolvedSweepYaml(sweep));
-    staged.Commit("interrupted");
+    result.kept = static_cast<size_t>(std::count(ended.begin(), ended.end(), 1));
+    folder->MarkInterrupted(
+        fmt::format("# Sweep {}: interrupted\n\nThe sweep was interrupted after {} of {} "
+                    "runs had ended; runs.csv holds those runs only (its index column "
+                    "says which), and no statistics were computed. `handy sweep {} --resume "
+                    "{}` runs the others.\n",
+                    sweep.name, result.kept, runs.size(), sweep.file, out_dir.string()));
     return result;
   }
-  WriteText(staging / "runs.csv", RunsCsv(sweep, runs, result));
-  WriteText(staging / "summary.md", SweepSummaryMarkdown(sweep, runs, result));
-  WriteText(staging / "summary.json", SweepSummaryJson(sweep, runs, result));
-  WriteText(staging / "sweep.yaml", ResolvedSweepYaml(sweep));
-
-  staged.Commit();  // replaces the output folder only now that the new one is complete
+  folder->Complete(RunsCsv(sweep, runs, result), SweepSummaryMarkdown(sweep, runs, result),
+                   SweepSummaryJson(sweep, runs, result));
   return result;
 }
 

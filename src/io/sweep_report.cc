@@ -75,8 +75,10 @@ double PeakPositionErrorMm(const Metrics& m) {
 
 size_t FailedCount(const SweepResult& r) { return r.runs.size() - r.Finished() - r.Forbidden(); }
 
+/// The runs simulated by this command over its wall time (a resumed sweep's earlier runs left
+/// out).
 double RunsPerSecond(const SweepResult& r) {
-  return r.wall_time_s > 0.0 ? static_cast<double>(r.runs.size()) / r.wall_time_s : 0.0;
+  return r.wall_time_s > 0.0 ? static_cast<double>(r.runs.size() - r.resumed) / r.wall_time_s : 0.0;
 }
 
 /// The worst run over every group, if any run finished.
@@ -215,8 +217,7 @@ std::string ReproduceCommand(const Sweep& sweep, const SweepRun& run) {
   return cmd + " --out " + ShellQuote(fmt::format("out/{}-{}", sweep.name, run.index));
 }
 
-std::string RunsCsv(const Sweep& sweep, const std::vector<SweepRun>& runs,
-                    const SweepResult& result) {
+std::string RunsCsvHeader(const Sweep& sweep) {
   std::vector<std::string> header = {"index"};
   for (const SweepGridAxis& a : sweep.grid)
     for (const std::string& c : a.columns) header.push_back(c);
@@ -228,30 +229,34 @@ std::string RunsCsv(const Sweep& sweep, const std::vector<SweepRun>& runs,
   header.push_back("overrides");
   std::string csv;
   for (size_t k = 0; k < header.size(); ++k) csv += (k ? "," : "") + CsvField(header[k]);
-  csv += "\n";
+  return csv + "\n";
+}
 
-  for (size_t i = 0; i < runs.size(); ++i) {
-    const SweepRun& run = runs[i];
-    const SweepRunOutcome& o = result.runs[i];
-    auto out = std::back_inserter(csv);
-    fmt::format_to(out, "{}", run.index);
-    for (size_t a = 0; a < sweep.grid.size(); ++a)
-      for (const std::string& cell : sweep.grid[a].cells[run.grid_choice[a]])
-        fmt::format_to(out, ",{}", CsvField(cell));
-    for (double x : run.draws) fmt::format_to(out, ",{}", x);  // shortest round-trip text
-    fmt::format_to(out, ",{},{}",
-                   o.finished() ? "finished" : (o.forbidden ? "forbidden" : "failed"),
-                   CsvField(o.message));
-    if (o.simulated) {
-      fmt::format_to(out, ",{}", o.metrics.steps);
-      for (const RunColumn& c : kRunColumns) fmt::format_to(out, ",{}", c.value(o));
-      for (const MetricField& f : kMetricFields) fmt::format_to(out, ",{}", f.Value(o.metrics));
-    } else {
-      csv += std::string(std::size(kRunColumns) + std::size(kMetricFields) + 1, ',');
-    }
-    fmt::format_to(std::back_inserter(csv), ",{}\n",
-                   CsvField(Join(run.ReproducingOverrides(), ";")));
+std::string RunsCsvRow(const Sweep& sweep, const SweepRun& run, const SweepRunOutcome& o) {
+  std::string csv;
+  auto out = std::back_inserter(csv);
+  fmt::format_to(out, "{}", run.index);
+  for (size_t a = 0; a < sweep.grid.size(); ++a)
+    for (const std::string& cell : sweep.grid[a].cells[run.grid_choice[a]])
+      fmt::format_to(out, ",{}", CsvField(cell));
+  for (double x : run.draws) fmt::format_to(out, ",{}", x);  // shortest round-trip text
+  fmt::format_to(out, ",{},{}", o.finished() ? "finished" : (o.forbidden ? "forbidden" : "failed"),
+                 CsvField(o.message));
+  if (o.simulated) {
+    fmt::format_to(out, ",{}", o.metrics.steps);
+    for (const RunColumn& c : kRunColumns) fmt::format_to(out, ",{}", c.value(o));
+    for (const MetricField& f : kMetricFields) fmt::format_to(out, ",{}", f.Value(o.metrics));
+  } else {
+    csv += std::string(std::size(kRunColumns) + std::size(kMetricFields) + 1, ',');
   }
+  fmt::format_to(std::back_inserter(csv), ",{}\n", CsvField(Join(run.ReproducingOverrides(), ";")));
+  return csv;
+}
+
+std::string RunsCsv(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                    const SweepResult& result) {
+  std::string csv = RunsCsvHeader(sweep);
+  for (size_t i = 0; i < runs.size(); ++i) csv += RunsCsvRow(sweep, runs[i], result.runs[i]);
   return csv;
 }
 

@@ -26,9 +26,12 @@ std::string SignalName(int signal);
 
 /// The environment variable of the test hooks: "WHERE:FOLDER" holds the process the first
 /// time it reaches WHERE, after creating FOLDER/ready, until FOLDER/go exists; WHERE is
-/// `commit` (before an output folder's final rename), `run` (at 1 % of a run's steps) or
-/// `row` (after a sweep's first finished run). For tests that race a second writer against the
-/// process or signal it at a known point (tests/app/output_safety_test.cc, signals_test.cc).
+/// `commit` (before an output folder's final rename), `run` (at 1 % of a run's steps), `row`
+/// (after a sweep's first finished run), `row-N` (after the sweep's N-th row is on disk),
+/// `sweep-start` (the sweep folder written, no run started) or `half-row` (half of a sweep's
+/// first row written). For tests that race a second writer against the process or signal or
+/// kill it at a known point (tests/app/output_safety_test.cc, signals_test.cc,
+/// sweep_resume_test.cc).
 inline constexpr char kTestPauseVariable[] = "HANDY_TEST_PAUSE";
 
 /// Whether the test hook is set for `where` (read once per process).

@@ -38,9 +38,19 @@ std::filesystem::path DefaultRunFolder(const Scenario& scenario);
 /// kOutputMarker.
 void CheckOutputFolder(const std::filesystem::path& dir, bool force);
 
+/// Writes kOutputMarker into `folder`: who wrote it, the process id, `state` ("writing",
+/// "complete", "interrupted", "running"), and `resumable: yes` for a sweep folder that
+/// `handy sweep --resume` can complete (such a folder is never removed as stale).
+void WriteOutputMarker(const std::filesystem::path& folder, const std::string& state,
+                       bool resumable = false);
+
+/// The value of `key` ("state", "pid", "resumable") in the marker of `folder`; empty when the
+/// folder has no marker or the marker no such line.
+std::string OutputMarkerValue(const std::filesystem::path& folder, const std::string& key);
+
 /// Removes the staging folders (.NAME.partial-PID) and replaced folders (.NAME.old-PID, once
 /// NAME exists) that processes which are no longer running left in `parent`, when they hold
-/// kOutputMarker. Returns how many were removed.
+/// kOutputMarker and it does not say `resumable: yes`. Returns how many were removed.
 int RemoveStaleStagingFolders(const std::filesystem::path& parent);
 
 /// A hidden sibling folder of `target` to write into, with the marker in it; Commit() renames

@@ -157,6 +157,11 @@ struct SweepOptions {
   /// their next step; RunSweep then keeps the finished runs (SweepResult::interrupted). May be
   /// null.
   const std::atomic<bool>* stop = nullptr;
+  /// Complete the sweep folder out_dir instead of writing a new one: its rows are read back
+  /// (a damaged last line is cut off and its run redone) and only the runs without a row
+  /// run (docs/configuration.md, "Resuming a sweep"). out_dir must hold this sweep (its
+  /// sweep.yaml); force is then not used.
+  bool resume = false;
 };
 
 /// What became of one run (no samples: they are freed once the metrics are computed).
@@ -182,15 +187,23 @@ struct SweepResult {
   /// failed) only, sweep.yaml and a summary.md saying so; its marker says `state: interrupted`.
   bool interrupted = false;
   size_t kept = 0;  ///< the runs in runs.csv when interrupted
+  /// Runs whose rows a resume read back from out_dir (not run by this call); wall_time_s and
+  /// the runs per second are this call's.
+  size_t resumed = 0;
+  /// A resume found out_dir complete: nothing ran and nothing was written.
+  bool already_complete = false;
 
   size_t Finished() const;
   size_t Forbidden() const;  ///< runs not simulated because a design rule forbids their E
 };
 
-/// Runs every run (jobs at a time) and writes runs.csv, summary.md, summary.json and
-/// sweep.yaml into a temporary sibling folder that replaces out_dir at the end. Refuses a
-/// non-empty out_dir without force before running anything (InputError). A run that fails
-/// numerically is a row with status failed, not an error.
+/// Runs every run (jobs at a time) into out_dir, written as the sweep goes so that it can be
+/// resumed (src/io/sweep_folder.h): sweep.yaml at once, each run's row appended to runs.csv
+/// and flushed as the run ends; at the end runs.csv in index order, summary.md and
+/// summary.json. Refuses a non-empty out_dir without force before running anything
+/// (InputError); with force the old folder (handy's) is moved aside and removed once the sweep
+/// is complete. A run that fails numerically is a row with status failed, not an error. With
+/// SweepOptions::resume, completes out_dir instead.
 SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
                      const std::filesystem::path& out_dir, const SweepOptions& options);
 

@@ -76,6 +76,11 @@ std::string ReproduceCommand(const Sweep& sweep, const SweepRun& run);
 /// ReproducingOverrides joined with ';'). Fields holding , " or a newline are quoted (RFC 4180).
 std::string RunsCsv(const Sweep& sweep, const std::vector<SweepRun>& runs,
                     const SweepResult& result);
+/// The first line of runs.csv (with its newline).
+std::string RunsCsvHeader(const Sweep& sweep);
+/// The line of one run in runs.csv (with its newline): RunsCsv is the header and these lines
+/// in index order. A sweep appends each one to its folder as the run ends (handy/io/sweep.h).
+std::string RunsCsvRow(const Sweep& sweep, const SweepRun& run, const SweepRunOutcome& outcome);
 /// Per group runs, finished, mean / std / min / max of SweepQuantities and the worst run with
 /// its reproduction command; the failed runs' messages.
 std::string SweepSummaryMarkdown(const Sweep& sweep, const std::vector<SweepRun>& runs,
