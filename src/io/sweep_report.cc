@@ -118,6 +118,9 @@ const std::vector<SweepQuantity>& SweepQuantities() {
         list.push_back({"max_abs_e_xyz_mm", "peak position error (largest of x, y, z) [mm]"});
       }
     }
+    // The thrust effort too (not in the printed summaries): robustness studies compare it.
+    for (const MetricField& f : kMetricFields)
+      if (f.key == "thrust_effort_N2s") list.push_back({StatKey(f), f.Heading(), &f});
     return list;
   }();
   return q;

@@ -675,6 +675,7 @@ TEST(RunSweep, SummaryStatisticsAreThoseOfRunsCsv) {
       {"max_abs_phi_deg", [&](size_t i) { return t.Num(i, "max_abs_phi_deg"); }},
       {"max_abs_theta_deg", [&](size_t i) { return t.Num(i, "max_abs_theta_deg"); }},
       {"max_thruster_force_N", [&](size_t i) { return t.Num(i, "max_thruster_force_N"); }},
+      {"thrust_effort_N2s", [&](size_t i) { return t.Num(i, "thrust_effort_N2s"); }},
   };
   for (size_t g = 0; g < 2; ++g) {
     const nlohmann::json& group = j["groups"][g];

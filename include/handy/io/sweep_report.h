@@ -45,8 +45,8 @@ struct SweepQuantity {
 };
 /// The metrics the summaries show (kInSummaries of kMetricFields, in the tables' units:
 /// max_abs_e_{x,y,z}_mm, max_abs_e_psi_deg, max_abs_phi_deg, max_abs_theta_deg,
-/// max_thruster_force_N) and, after the z peak, max_abs_e_xyz_mm: the largest of the three
-/// peaks, the peak of the infinity norm of E's position error.
+/// max_thruster_force_N), after the z peak max_abs_e_xyz_mm: the largest of the three
+/// peaks, the peak of the infinity norm of E's position error, and last thrust_effort_N2s.
 const std::vector<SweepQuantity>& SweepQuantities();
 /// The index of a quantity in SweepQuantities() by its key.
 size_t SweepQuantityIndex(std::string_view key);
