@@ -1,6 +1,6 @@
 # The candidates of docs/paper-yaw.md section 1, fixed before running: each variant is the
 # paper task of `base` with its `set` (dotted keys as --set), run with the four controllers.
-# Run: /usr/bin/python3 scripts/paper_yaw.py (writes the table of docs/paper-yaw.md section 3).
+# Run: /usr/bin/python3 scripts/paper_yaw.py (writes the table of docs/paper-yaw.md).
 name: paper-yaw
 base: ../scenarios/paper-hp.yaml
 controllers:                       # label: the controller section of the run
