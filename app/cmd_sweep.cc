@@ -29,6 +29,7 @@ struct SweepCommandOptions {
   std::string sweep;
   std::string out;
   std::string resume;  ///< --resume DIR: complete that folder
+  std::string shard;   ///< --shard i/N
   std::vector<std::string> overrides;
   bool force = false;
   int jobs = 2;
@@ -80,17 +81,22 @@ int RunSweepCommand(const SweepCommandOptions& o) {
     return kExitBadInput;
   }
   // Everything is checked before anything runs or is written.
+  const io::SweepShard shard = o.shard.empty() ? io::SweepShard{} : io::ParseSweepShard(o.shard);
   const io::Sweep sweep = io::LoadSweep(o.sweep, o.overrides);
   const std::vector<io::SweepRun> runs = io::ExpandSweep(sweep);
   io::ValidateSweep(sweep, runs);
   const fs::path out = !o.resume.empty() ? fs::path(o.resume)
-                       : o.out.empty()   ? fs::path("out") / sweep.name
-                                         : fs::path(o.out);
+                       : !o.out.empty()  ? fs::path(o.out)
+                       : shard.Whole()
+                           ? fs::path("out") / sweep.name
+                           : fs::path("out") / fmt::format("{}.shard-{}-of-{}", sweep.name,
+                                                           shard.index, shard.count);
 
   io::SweepOptions options;
   options.jobs = o.jobs;
   options.force = o.force;
   options.resume = !o.resume.empty();
+  options.shard = shard;
   SweepProgress progress(sweep.name);
   if (!o.quiet) {
     options.progress = [&progress](size_t done, size_t total, double elapsed) {
@@ -119,6 +125,18 @@ int RunSweepCommand(const SweepCommandOptions& o) {
     return 128 + io::StopSignal();
   }
 
+  if (!shard.Whole()) {
+    const size_t n = shard.Runs(runs.size()), finished = result.Finished();
+    if (!o.quiet) {
+      std::printf(
+          "sweep %s shard %zu/%zu: %zu runs, %zu finished, %zu failed in %s with %d job%s\n",
+          sweep.name.c_str(), shard.index, shard.count, n, finished, n - finished,
+          Duration(result.wall_time_s).c_str(), result.jobs, result.jobs == 1 ? "" : "s");
+    }
+    std::printf("shard: %s (runs.csv); once the %zu shards are complete: handy merge DIR...\n",
+                out.c_str(), shard.count);
+    return kExitOk;
+  }
   if (!o.quiet) PrintSummary(sweep, runs, result);
   std::printf("table: %s, %s and %s\n", (out / "runs.csv").c_str(), (out / "summary.md").c_str(),
               (out / "summary.json").c_str());
@@ -147,6 +165,9 @@ void RegisterSweepCommand(CommandSet& commands) {
       ->transform(DataFile("studies"));
   cmd->add_option("--out,-o", o->out, "output folder (default out/<sweep name>)")
       ->check(NonEmpty("a folder path"));
+  cmd->add_option("--shard", o->shard,
+                  "run shard i of N, the runs whose index is i modulo N (0 <= i < N), into "
+                  "out/<sweep name>.shard-i-of-N unless --out; handy merge joins the shards");
   cmd->add_option("--set", o->overrides,
                   "override a scenario key in every run, KEY=VALUE with VALUE in YAML "
                   "(repeatable; applied last, after the grid and the draws)")

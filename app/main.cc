@@ -17,6 +17,7 @@
   X(Matrix)               \
   X(Compare)              \
   X(Sweep)                \
+  X(Merge)                \
   X(TrackingPoint)        \
   X(View)                 \
   X(Solutions)            \

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -524,6 +525,12 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
   info.base = sweep.base;
   info.cli_overrides = sweep.cli_overrides;
   info.runs = runs.size();
+  const SweepShard& shard = options.shard;
+  if (shard.count == 0 || shard.index >= shard.count) {
+    throw std::invalid_argument("RunSweep: a shard i/N with 0 <= i < N expected");
+  }
+  info.shard_index = shard.index;
+  info.shard_count = shard.count;
 
   SweepResult result;
   result.out_dir = out_dir;
@@ -536,6 +543,7 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
     detail::SweepRows previous;
     folder.emplace(detail::SweepFolder::Resume(out_dir, sweep, runs, info, &previous));
     for (size_t i = 0; i < runs.size(); ++i) {
+      if (!shard.Contains(i)) continue;
       if (previous.outcomes[i]) {
         result.runs[i] = std::move(*previous.outcomes[i]);
         ended[i] = 1;
@@ -550,8 +558,7 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
     }
   } else {
     folder.emplace(detail::SweepFolder::Create(out_dir, options.force, sweep, info));
-    todo.resize(runs.size());
-    for (size_t i = 0; i < runs.size(); ++i) todo[i] = i;
+    for (size_t i = shard.index; i < runs.size(); i += shard.count) todo.push_back(i);
   }
   const auto start = std::chrono::steady_clock::now();
   TestPause("sweep-start");  // tests/app/sweep_resume_test.cc kills the sweep here
@@ -634,9 +641,51 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
                     sweep.name, result.kept, runs.size(), sweep.file, out_dir.string()));
     return result;
   }
-  folder->Complete(RunsCsv(sweep, runs, result), SweepSummaryMarkdown(sweep, runs, result),
-                   SweepSummaryJson(sweep, runs, result));
+  if (shard.Whole()) {
+    folder->Complete(RunsCsv(sweep, runs, result), SweepSummaryMarkdown(sweep, runs, result),
+                     SweepSummaryJson(sweep, runs, result), result.wall_time_s, result.jobs);
+  } else {
+    // A shard: its rows in index order; the statistics are the merge's.
+    std::string csv = RunsCsvHeader(sweep);
+    size_t finished = 0;
+    for (size_t i = shard.index; i < runs.size(); i += shard.count) {
+      csv += RunsCsvRow(sweep, runs[i], result.runs[i]);
+      finished += result.runs[i].finished() ? 1 : 0;
+    }
+    const size_t n = shard.Runs(runs.size());
+    folder->Complete(
+        csv,
+        fmt::format("# Sweep {}: shard {}/{}\n\nThis folder holds shard {} of {} of the sweep "
+                    "(`{}`): its {} runs (index {} modulo {}), {} finished, {} failed; "
+                    "runs.csv has their rows. `handy merge` of the {} shard folders writes the "
+                    "statistics and the figure of the whole sweep.\n",
+                    sweep.name, shard.index, shard.count, shard.index, shard.count, sweep.file, n,
+                    shard.index, shard.count, finished, n - finished, shard.count),
+        "", result.wall_time_s, result.jobs);
+  }
   return result;
+}
+
+SweepShard ParseSweepShard(const std::string& text) {
+  const std::string expected =
+      "expected i/N, shard i of N with 0 <= i < N (e.g. 0/4 .. 3/4), got " + QuotedText(text);
+  const size_t slash = text.find('/');
+  SweepShard s;
+  auto integer = [](std::string_view t, size_t* x) {
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), *x);
+    return !t.empty() && ec == std::errc() && end == t.data() + t.size();
+  };
+  if (slash == std::string::npos || !integer(std::string_view(text).substr(0, slash), &s.index) ||
+      !integer(std::string_view(text).substr(slash + 1), &s.count)) {
+    throw InputError("--shard", "", expected);
+  }
+  if (s.count == 0) throw InputError("--shard", "", "N must be at least 1: " + expected);
+  if (s.count > kMaxSweepRuns) {
+    throw InputError("--shard", "",
+                     fmt::format("N must be at most {}: {}", kMaxSweepRuns, expected));
+  }
+  if (s.index >= s.count) throw InputError("--shard", "", "i must be below N: " + expected);
+  return s;
 }
 
 std::string ResolvedSweepYaml(const Sweep& sweep) {

@@ -161,6 +161,10 @@ std::string InfoYaml(const SweepFolderInfo& info) {
   n["cli_overrides"] = set;
   n["runs"] = info.runs;
   n["shard"] = fmt::format("{}/{}", info.shard_index, info.shard_count);
+  if (info.jobs > 0) {
+    n["wall_time_s"] = info.wall_time_s;
+    n["jobs"] = info.jobs;
+  }
   return "# handy sweep's record of what this folder's rows belong to (docs/configuration.md,\n"
          "# \"Resuming a sweep\"); sweep.yaml is the sweep itself.\n" +
          EmitYaml(n);
@@ -205,8 +209,45 @@ bool HoldsUnfinishedSweep(const fs::path& dir) {
 
 }  // namespace
 
+std::string SweepYamlDifference(const std::string& theirs, const std::string& ours) {
+  return FirstDifference(AfterFirstLine(theirs), AfterFirstLine(ours));
+}
+
+SweepFolderInfo ReadSweepFolderInfo(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw FolderError(dir, "no such folder");
+  if (OutputMarkerValue(dir, "state").empty()) {
+    throw FolderError(dir,
+                      std::string("not a folder handy wrote (no ") + kOutputMarker + " marker)");
+  }
+  for (const char* name : {kInfoFile, "sweep.yaml", "runs.csv"}) {
+    if (!fs::is_regular_file(dir / name, ec)) {
+      throw FolderError(dir, std::string("not a sweep folder (no ") + name + ")");
+    }
+  }
+  SweepFolderInfo info;
+  const std::string file = (dir / kInfoFile).string();
+  try {
+    const YAML::Node n = LoadYamlFile(file);
+    info.sweep_file = n["sweep_file"].as<std::string>();
+    info.base = n["base"].as<std::string>();
+    for (const YAML::Node& kv : n["cli_overrides"])
+      info.cli_overrides.push_back(kv.as<std::string>());
+    info.runs = n["runs"].as<size_t>();
+    const SweepShard shard = ParseSweepShard(n["shard"].as<std::string>());
+    info.shard_index = shard.index;
+    info.shard_count = shard.count;
+    if (n["wall_time_s"]) info.wall_time_s = n["wall_time_s"].as<double>();
+    if (n["jobs"]) info.jobs = n["jobs"].as<int>();
+  } catch (const std::exception& e) {
+    throw InputError(file, "", std::string("not what handy writes: ") + e.what());
+  }
+  return info;
+}
+
 SweepRows ParseSweepRows(const Sweep& sweep, const std::vector<SweepRun>& runs,
-                         const std::string& text, const std::string& file) {
+                         const std::string& text, const std::string& file,
+                         const SweepShard& shard) {
   SweepRows rows;
   rows.outcomes.resize(runs.size());
   const std::string header = RunsCsvHeader(sweep);
@@ -249,6 +290,9 @@ SweepRows ParseSweepRows(const Sweep& sweep, const std::vector<SweepRun>& runs,
       throw refuse(fmt::format("it is not the row handy writes for run {}", index));
     }
     if (rows.outcomes[index]) throw refuse(fmt::format("run {} has a row already", index));
+    if (!shard.Contains(index)) {
+      throw refuse(fmt::format("run {} is not in shard {}/{}", index, shard.index, shard.count));
+    }
     rows.outcomes[index] = std::move(o);
     ++rows.rows;
     at = end;
@@ -280,6 +324,7 @@ SweepFolder SweepFolder::Create(const fs::path& dir, bool force, const Sweep& sw
 
   SweepFolder f;
   f.dir_ = dir;
+  f.info_ = info;
   if (fs::exists(fs::symlink_status(dir, ec))) {
     if (fs::is_empty(dir, ec)) {
       fs::remove(dir, ec);
@@ -315,38 +360,26 @@ SweepFolder SweepFolder::Create(const fs::path& dir, bool force, const Sweep& sw
 SweepFolder SweepFolder::Resume(const fs::path& dir, const Sweep& sweep,
                                 const std::vector<SweepRun>& runs, const SweepFolderInfo& info,
                                 SweepRows* rows) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw FolderError(dir, "--resume: no such folder");
-  if (OutputMarkerValue(dir, "state").empty()) {
-    throw FolderError(
-        dir, std::string("--resume: not a folder handy wrote (no ") + kOutputMarker + " marker)");
-  }
-  for (const char* name : {kInfoFile, "sweep.yaml", "runs.csv"}) {
-    if (!fs::is_regular_file(dir / name, ec)) {
-      throw FolderError(dir, std::string("--resume: not a sweep folder (no ") + name + ")");
-    }
+  SweepFolderInfo stored;
+  try {
+    stored = ReadSweepFolderInfo(dir);
+  } catch (const InputError& e) {
+    throw InputError(e.where(), e.key(), "--resume: " + e.message());
   }
   bool ok = true;
   const std::string theirs = ReadWhole(dir / "sweep.yaml", &ok);
   if (!ok) throw FolderError(dir / "sweep.yaml", "cannot read it");
-  const std::string diff =
-      FirstDifference(AfterFirstLine(theirs), AfterFirstLine(ResolvedSweepYaml(sweep)));
+  const std::string diff = SweepYamlDifference(theirs, ResolvedSweepYaml(sweep));
   if (!diff.empty()) {
     throw FolderError(dir, "--resume: the folder holds another sweep (its sweep.yaml differs: " +
                                diff + "); nothing was changed");
   }
-  YAML::Node stored;
-  try {
-    stored = LoadYamlFile((dir / kInfoFile).string());
-  } catch (const InputError& e) {
-    throw FolderError(dir / kInfoFile, std::string("--resume: cannot read it: ") + e.what());
-  }
-  const std::string shard = fmt::format("{}/{}", info.shard_index, info.shard_count);
-  const std::string their_shard = stored["shard"] ? stored["shard"].as<std::string>("") : "";
-  if (their_shard != shard) {
-    throw FolderError(dir, fmt::format("--resume: the folder holds shard {} of the sweep, and this "
-                                       "command runs shard {} (--shard; 0/1 is the whole sweep)",
-                                       their_shard, shard));
+  if (stored.shard_index != info.shard_index || stored.shard_count != info.shard_count) {
+    throw FolderError(dir, fmt::format("--resume: the folder holds shard {}/{} of the sweep, and "
+                                       "this command runs shard {}/{} (--shard; 0/1 is the whole "
+                                       "sweep)",
+                                       stored.shard_index, stored.shard_count, info.shard_index,
+                                       info.shard_count));
   }
   if (Locked(dir)) {
     throw FolderError(dir, fmt::format("--resume: another handy process (pid {}) is writing it",
@@ -354,10 +387,12 @@ SweepFolder SweepFolder::Resume(const fs::path& dir, const Sweep& sweep,
   }
   SweepFolder f;
   f.dir_ = dir;
+  f.info_ = info;
   f.complete_ = OutputMarkerValue(dir, "state") == "complete";
   const std::string csv = ReadWhole(dir / "runs.csv", &ok);
   if (!ok) throw FolderError(dir / "runs.csv", "cannot read it");
-  *rows = ParseSweepRows(sweep, runs, csv, (dir / "runs.csv").string());
+  *rows = ParseSweepRows(sweep, runs, csv, (dir / "runs.csv").string(),
+                         SweepShard{info.shard_index, info.shard_count});
   if (f.complete_) return f;  // nothing to run and nothing to write
   f.fd_ = OpenLocked(dir / "runs.csv", 0);
   if (f.fd_ < 0) {
@@ -376,7 +411,11 @@ SweepFolder SweepFolder::Resume(const fs::path& dir, const Sweep& sweep,
 }
 
 SweepFolder::SweepFolder(SweepFolder&& o) noexcept
-    : dir_(std::move(o.dir_)), old_(std::move(o.old_)), fd_(o.fd_), complete_(o.complete_) {
+    : dir_(std::move(o.dir_)),
+      old_(std::move(o.old_)),
+      info_(std::move(o.info_)),
+      fd_(o.fd_),
+      complete_(o.complete_) {
   o.fd_ = -1;
 }
 
@@ -419,10 +458,13 @@ void SweepFolder::MarkInterrupted(const std::string& summary_md) {
 }
 
 void SweepFolder::Complete(const std::string& runs_csv, const std::string& summary_md,
-                           const std::string& summary_json) {
+                           const std::string& summary_json, double wall_time_s, int jobs) {
   ReplaceFile(dir_ / "summary.md", summary_md);
-  ReplaceFile(dir_ / "summary.json", summary_json);
+  if (!summary_json.empty()) ReplaceFile(dir_ / "summary.json", summary_json);
   ReplaceFile(dir_ / "runs.csv", runs_csv);
+  info_.wall_time_s = wall_time_s;
+  info_.jobs = jobs;
+  ReplaceFile(dir_ / kInfoFile, InfoYaml(info_));
   WriteOutputMarker(dir_, "complete");
   complete_ = true;
   std::error_code ec;

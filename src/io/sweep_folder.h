@@ -38,8 +38,14 @@ struct SweepRows {
 /// number not in the text handy writes, is refused); an index may appear once. Text after the last
 /// complete line (a row cut by a kill: no newline, or a quote left open) is the damaged tail, not
 /// an error. Throws InputError naming `file`, the line and what was found.
+/// With a shard, a row of a run outside it is refused too.
 SweepRows ParseSweepRows(const Sweep& sweep, const std::vector<SweepRun>& runs,
-                         const std::string& text, const std::string& file);
+                         const std::string& text, const std::string& file,
+                         const SweepShard& shard = {});
+
+/// "" when two sweep.yaml texts are of the same sweep (every line but the first, which names
+/// the sweep file as it was given); else "line K is 'A' there and 'B' for this sweep".
+std::string SweepYamlDifference(const std::string& theirs, const std::string& ours);
 
 /// The metadata of a sweep folder (DIR/.handy-sweep.yaml).
 struct SweepFolderInfo {
@@ -48,7 +54,15 @@ struct SweepFolderInfo {
   std::vector<std::string> cli_overrides;   ///< Sweep::cli_overrides
   size_t runs = 0;                          ///< runs of the whole sweep
   size_t shard_index = 0, shard_count = 1;  ///< --shard i/N (0/1: the whole sweep)
+  /// Once complete: the wall time of the command that completed it [s] and its threads.
+  double wall_time_s = 0.0;
+  int jobs = 0;
 };
+
+/// DIR/.handy-sweep.yaml read back. Throws InputError naming DIR when it is no sweep folder
+/// handy wrote (no marker, no sweep.yaml, runs.csv or .handy-sweep.yaml) or the file is not
+/// what handy writes.
+SweepFolderInfo ReadSweepFolderInfo(const std::filesystem::path& dir);
 
 /// A sweep's output folder while it runs. Not copyable; Append may be called from any thread.
 class SweepFolder {
@@ -86,14 +100,16 @@ class SweepFolder {
 
   /// A stop by a signal: summary.md says so, the marker says state interrupted (resumable).
   void MarkInterrupted(const std::string& summary_md);
-  /// Every run ended: runs.csv (in index order), summary.md and summary.json replace the
-  /// files through temporary ones, the marker says complete, the replaced folder is removed.
+  /// Every run ended: runs.csv (in index order), summary.md and summary.json (not written when
+  /// empty: a shard's) replace the files through temporary ones, .handy-sweep.yaml records the
+  /// wall time and threads, the marker says complete, the replaced folder is removed.
   void Complete(const std::string& runs_csv, const std::string& summary_md,
-                const std::string& summary_json);
+                const std::string& summary_json, double wall_time_s, int jobs);
 
  private:
   SweepFolder() = default;
   std::filesystem::path dir_, old_;
+  SweepFolderInfo info_;
   int fd_ = -1;  ///< runs.csv, O_APPEND, flock'ed
   bool complete_ = false;
   mutable std::mutex mutex_;

@@ -1721,3 +1721,23 @@ cases:
         append: "plant: {vehicle: ../vehicles/bluerov2.yaml}\n"
     exit: 2
     message: ["cases/s.yaml: plant.vehicle.thrusters", "as many thrusters"]
+  - name: sweep_shard_index_not_below_count
+    args: ["sweep", "studies/sweep-hr-speed-current.yaml", "--shard", "3/2", "--no-plots"]
+    exit: 2
+    message: ["--shard: i must be below N", "got '3/2'"]
+  - name: sweep_shard_count_zero
+    args: ["sweep", "studies/sweep-hr-speed-current.yaml", "--shard", "0/0", "--no-plots"]
+    exit: 2
+    message: ["--shard: N must be at least 1", "got '0/0'"]
+  - name: sweep_shard_not_i_of_n
+    args: ["sweep", "studies/sweep-hr-speed-current.yaml", "--shard", "1-2", "--no-plots"]
+    exit: 2
+    message: "--shard: expected i/N"
+  - name: sweep_resume_no_such_folder
+    args: ["sweep", "studies/sweep-hr-speed-current.yaml", "--resume", "out/none", "--no-plots"]
+    exit: 2
+    message: "out/none: --resume: no such folder"
+  - name: merge_not_a_sweep_folder
+    args: ["merge", "studies", "--no-plots"]
+    exit: 2
+    message: "studies: not a folder handy wrote"

@@ -144,6 +144,24 @@ std::vector<SweepRun> ExpandSweep(const Sweep& sweep);
 void ValidateSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
                    bool allow_forbidden = false);
 
+/// A part of a sweep for a job array (`--shard i/N`): the runs whose index is i modulo N, so
+/// that each shard gets runs of every grid point (docs/configuration.md, "Shards and job
+/// arrays"). The default, 0/1, is the whole sweep.
+struct SweepShard {
+  size_t index = 0;  ///< i, 0 <= i < count
+  size_t count = 1;  ///< N >= 1
+  bool Contains(size_t run) const noexcept { return run % count == index; }
+  bool Whole() const noexcept { return count == 1; }
+  /// The runs of a sweep of `total` runs that fall in this shard.
+  size_t Runs(size_t total) const noexcept {
+    return total / count + (index < total % count ? 1 : 0);
+  }
+};
+
+/// "i/N" (two integers, 0 <= i < N) as a SweepShard. Throws InputError at --shard naming what
+/// was expected and the text found ("3/2", "0/0", "x").
+SweepShard ParseSweepShard(const std::string& text);
+
 struct SweepOptions {
   int jobs = 2;        ///< runs simulated at the same time (threads), >= 1
   bool force = false;  ///< replace an existing non-empty output folder
@@ -162,6 +180,10 @@ struct SweepOptions {
   /// run (docs/configuration.md, "Resuming a sweep"). out_dir must hold this sweep (its
   /// sweep.yaml); force is then not used.
   bool resume = false;
+  /// Run only this shard's runs (--shard i/N); out_dir then holds the shard's rows, sweep.yaml
+  /// of the whole sweep and a summary.md naming the shard, no statistics: `handy merge` joins
+  /// the shards (handy/io/sweep_merge.h).
+  SweepShard shard;
 };
 
 /// What became of one run (no samples: they are freed once the metrics are computed).
