@@ -833,6 +833,15 @@ TEST(SweepLevels, EachValueIsItsCentrePlusTheLevelTimesItsOwnDraw) {
   ASSERT_EQ(runs2.size(), runs.size());
   for (size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs2[i].overrides, runs[i].overrides) << i;
   EXPECT_TRUE(again.monte_carlo.common_draws);
+  EXPECT_EQ(again.monte_carlo.levels, sweep.monte_carlo.levels);
+  ASSERT_EQ(again.monte_carlo.centre.size(), 2u);
+  EXPECT_EQ(again.monte_carlo.centre[1].values, std::vector<double>(6, 1.0));
+  EXPECT_EQ(again.success_max_error, INFINITY);  // not given: written as absent
+  const Sweep with_success =
+      LoadSweep(WriteFile(dir.path() / "w.yaml", LevelSweep("success_max_error: 0.03\n")));
+  EXPECT_EQ(LoadSweep(WriteFile(dir.path() / "w" / "sweep.yaml", ResolvedSweepYaml(with_success)))
+                .success_max_error,
+            0.03);
 }
 
 TEST(SweepLevels, ErrorsChangeThePlantOnlyTheControllersModelStaysTheScenarios) {
