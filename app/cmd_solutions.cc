@@ -42,6 +42,12 @@ int Solutions(const SolutionsOptions& o) {
     for (const auto& t : MaximalPossibleTasks(set.h_OB, set.E)) {
       std::printf("  - %s (solution: %s)\n", DofListString(t.task).c_str(), t.solution.c_str());
     }
+    std::printf(
+        "reduced tasks of this task, best first (what controller.reconfiguration "
+        "switches to; docs/reconfiguration.md):\n");
+    for (const auto& t : RankedReducedTasks(set.h_OB, set.task, set.E)) {
+      std::printf("  - %s (solution: %s)\n", DofListString(t.task).c_str(), t.solution.c_str());
+    }
   }
   return kExitOk;
 }

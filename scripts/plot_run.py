@@ -6,7 +6,8 @@ usage: /usr/bin/python3 scripts/plot_run.py RUN_DIR [--out FIGURES_DIR]
 Writes PNG and PDF files into RUN_DIR/figures (or FIGURES_DIR) and prints their paths: the top
 view (Fig. 4 style) or, on a straight reference, the parallel-convergence snapshot (Fig. 6
 style); the turn snapshot (Fig. 7 style) when the reference turns; position errors of E,
-attitude errors, attitude, and thruster forces.
+attitude errors, attitude, and thruster forces; and, when the run reconfigured after a thruster
+failure (its `reconfiguration` column), the reconfiguration figure (docs/reconfiguration.md).
 """
 
 import argparse
@@ -23,6 +24,7 @@ for _dir in (os.path.join(_here, "..", "python"),
         break
 
 from handy_plots import figures, load_run, save_figure  # noqa: E402
+from handy_plots.reconfiguration import reconfiguration_figure  # noqa: E402
 from handy_plots.runs import RunFormatError  # noqa: E402
 
 
@@ -37,6 +39,8 @@ def run_figures(run):
              ("attitude_errors", figures.attitude_errors),
              ("attitude", figures.attitude),
              ("thruster_forces", figures.thruster_forces)]
+    if "reconfiguration" in run.columns:
+        plan.append(("reconfiguration", reconfiguration_figure))
     return plan
 
 

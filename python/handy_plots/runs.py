@@ -59,8 +59,11 @@ class Run:
         with open(csv_path, encoding="utf-8") as f:
             header = f.readline().strip().split(",")
         n_lead, n_trail = len(LEADING_COLUMNS), len(TRAILING_COLUMNS)
-        if (header[:n_lead] != LEADING_COLUMNS or header[-n_trail:] != TRAILING_COLUMNS
-                or len(header) < n_lead + n_trail + 1):
+        # The columns a run writes only when on (the measured state, `reconfiguration`) follow
+        # `saturated`; the commanded forces F_cmd_<name> follow the F_<name>.
+        end = header.index("saturated") + 1 if "saturated" in header else len(header)
+        if (header[:n_lead] != LEADING_COLUMNS or header[end - n_trail:end] != TRAILING_COLUMNS
+                or end < n_lead + n_trail + 1):
             raise RunFormatError(
                 f"{csv_path}: header does not match the timeseries.csv format "
                 f"(expected {','.join(LEADING_COLUMNS[:4])},... then F_<thruster> columns, "
@@ -69,7 +72,8 @@ class Run:
         if data.shape[0] < 2 or data.shape[1] != len(header):
             raise RunFormatError(f"{csv_path}: expected at least 2 rows of {len(header)} values")
         self.columns = {name: data[:, i] for i, name in enumerate(header)}
-        self.thrusters = [name[2:] for name in header[n_lead:-n_trail]]
+        self.thrusters = [name[2:] for name in header[n_lead:end - n_trail]
+                          if not name.startswith("F_cmd_")]
         self.metrics = _read_json(os.path.join(path, "metrics.json"))
         self.scenario = _read_yaml(os.path.join(path, "scenario.yaml"))
         self.label = label or self.metrics.get("scenario") or os.path.basename(self.path)

@@ -417,6 +417,54 @@ def test_failed_run_is_marked_and_diverging_run_goes_off_scale(study, tmp_path):
     assert any("off scale" in line.get_label() for line in ax.get_lines())
 
 
+def test_optional_columns_are_loaded(tmp_path):
+    """F_cmd_<name> (a fault or a response), the measured state and `reconfiguration` (written
+    after `saturated` only when on) are columns, not thrusters, and the figures still draw."""
+    folder = write_run(str(tmp_path / "run"), "handy", "roll")
+    path = os.path.join(folder, "timeseries.csv")
+    cols = csv_columns(folder)
+    with open(path, encoding="utf-8") as f:
+        header = f.readline().strip().split(",")
+    n_f = len(LEADING_COLUMNS) + len(THRUSTERS)
+    header = (header[:n_f] + ["F_cmd_" + n for n in THRUSTERS] + header[n_f:]
+              + ["x_meas", "reconfiguration"])
+    for n in THRUSTERS:
+        cols["F_cmd_" + n] = cols["F_" + n] + 1.0
+    cols["x_meas"] = cols["x"]
+    cols["reconfiguration"] = (cols["t"] > cols["t"][-1] / 2).astype(float)
+    np.savetxt(path, np.column_stack([cols[name] for name in header]), delimiter=",",
+               header=",".join(header), comments="", fmt="%.9g")
+    run = load_run(folder)
+    assert run.thrusters == list(THRUSTERS)
+    assert run["reconfiguration"][-1] == 1.0 and run["reconfiguration"][0] == 0.0
+    assert np.allclose(run["F_cmd_" + THRUSTERS[0]], cols["F_cmd_" + THRUSTERS[0]], rtol=1e-8)
+    figures.thruster_forces([run])
+
+
+def test_reconfiguration_figure_marks_the_failure_and_the_switch(tmp_path):
+    from handy_plots.reconfiguration import reconfiguration_figure, switches
+    folder = write_run(str(tmp_path / "run"), "handy", "roll")
+    metrics_path = os.path.join(folder, "metrics.json")
+    with open(metrics_path, encoding="utf-8") as f:
+        metrics = json.load(f)
+    metrics["reconfigurations"] = [{"t": 12.5, "failed": ["T4"], "fault_at": 12.0,
+                                    "to": {"task": "surge, sway", "solution": "yaw"}}]
+    with open(metrics_path, "w", encoding="utf-8") as f:
+        json.dump(metrics, f)
+    run = load_run(folder)
+    assert switches(run) == [(12.5, 12.0, "T4 lost: surge, sway (yaw compensating)")]
+    fig = reconfiguration_figure([run, load_run(folder, "again")])
+    for ax in fig.axes:
+        xs = sorted(line.get_xdata()[0] for line in ax.get_lines()
+                    if len(line.get_xdata()) == 2 and line.get_xdata()[0] == line.get_xdata()[1])
+        assert xs == [12.0, 12.5]
+    labels = [line.get_label() for line in fig.axes[0].get_lines()]
+    assert "switch at 12.5 s: T4 lost: surge, sway (yaw compensating)" in labels
+    assert len(fig.axes[3].get_lines()) == len(THRUSTERS) + 2  # forces of the first run only
+    paths = save_figure(fig, str(tmp_path / "fig"), "reconfiguration")
+    assert all(os.path.getsize(p) > 0 for p in paths)
+
+
 def test_bad_run_folder_is_reported(tmp_path):
     with pytest.raises(RunFormatError, match="missing"):
         load_run(str(tmp_path))

@@ -320,6 +320,36 @@ std::vector<PossibleTask> MaximalPossibleTasks(const DofMask& h_OB, const Vector
   return maximal;
 }
 
+std::vector<PossibleTask> RankedReducedTasks(const DofMask& h_OB, const DofMask& task,
+                                             const Vector3& E) {
+  CheckMask(task, "controller.task");
+  std::vector<PossibleTask> ranked;
+  for (const PossibleTask& p : MaximalPossibleTasks(h_OB, E)) {
+    const DofMask part = task.cwiseProduct(p.task);
+    if (part.isZero()) continue;
+    bool seen = false;
+    for (const PossibleTask& q : ranked) seen = seen || q.task == part;
+    if (seen) continue;
+    // A part of a possible task is possible; its own solution may free fewer rotations.
+    const SolutionSet set = EnumerateSolutions(h_OB, part, E);
+    if (set.no_compensation_needed) {
+      ranked.push_back({part, "none"});
+      continue;
+    }
+    for (const Solution& s : set.solutions) {
+      if (s.task_given_up.isZero()) {
+        ranked.push_back({part, s.Name()});
+        break;
+      }
+    }
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const PossibleTask& a, const PossibleTask& b) {
+    if (a.task.sum() != b.task.sum()) return a.task.sum() > b.task.sum();
+    return a.task.head<3>().sum() > b.task.head<3>().sum();
+  });
+  return ranked;
+}
+
 DofMask SelectSolution(const SolutionSet& set, const std::string& name, const std::string& key,
                        std::string* explanation) {
   auto valid_names = [&] {

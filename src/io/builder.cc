@@ -90,6 +90,32 @@ std::vector<ThrusterFault> BuildFaults(const Scenario& s, const VehicleModel& pl
   return faults;
 }
 
+/// The controller told of the faults (controller.reconfiguration, docs/reconfiguration.md)
+/// instead of the plain Handy controller built for the same solution.
+std::unique_ptr<Controller> BuildReconfiguring(const Scenario& s, const HandyConfig& c,
+                                               const ResolvedSolution& solution,
+                                               const std::shared_ptr<const VehicleModel>& model,
+                                               const std::vector<ThrusterFault>& faults) {
+  if (c.blend.policy != BlendMode::kOff) {
+    throw ScenarioKeyError(s, "controller.reconfiguration.policy",
+                           "expected off with a blend (controller.blend.policy is not off): the "
+                           "reconfiguration switches one Handy controller");
+  }
+  HandyControllerParams p = c.params;
+  p.freed_rotations = solution.freed;
+  std::vector<ThrusterFailure> failures;
+  for (const ThrusterFault& f : faults) failures.push_back({f.thruster, f.at, f.force});
+  try {
+    return std::make_unique<ReconfiguringController>(model, p, std::move(failures),
+                                                     c.reconfiguration);
+  } catch (const ConfigError& e) {
+    // The faults' keys are the scenario's own section; the others the controller's.
+    const bool fault_key = e.key().rfind("faults", 0) == 0;
+    throw ScenarioKeyError(s, fault_key ? e.key() : detail::JoinKey("controller", e.key()),
+                           e.message());
+  }
+}
+
 /// Every valid solution of this vehicle for the config's task and E.
 SolutionSet HandySolutions(const HandyConfig& c, const VehicleModel& model) {
   return EnumerateSolutions(AnalyzeActuation(model.B()), c.params.task, c.params.tracking_point);
@@ -258,6 +284,9 @@ BuiltScenario BuildScenario(const Scenario& s) {
   c.control_every = s.simulation.control_every;
   c.plant = BuildPlant(s, *b.model);
   c.faults = BuildFaults(s, c.plant ? *c.plant : *b.model);
+  if (const auto* h = std::get_if<HandyConfig>(&s.controller); h && h->reconfiguration.active()) {
+    b.controller = BuildReconfiguring(s, *h, b.solution, b.model, c.faults);
+  }
   c.sensors.eta_sigma = s.sensors.noise.eta;
   c.sensors.nu_sigma = s.sensors.noise.nu;
   c.sensors.seed = static_cast<std::uint64_t>(s.sensors.seed);

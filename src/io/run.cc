@@ -4,12 +4,14 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <system_error>
 
 #include "handy/common/error.h"
+#include "handy/guidance/handy_matrix.h"
 #include "handy/io/builder.h"
 #include "handy/io/interrupt.h"
 #include "handy/io/resolved_scenario.h"
@@ -57,6 +59,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   r.logs_commands = sim.plant().forces_differ();
   r.logs_measured = sim.sensing();
+  const auto* reconfiguring = dynamic_cast<const ReconfiguringController*>(b.controller.get());
+  r.logs_reconfiguration = reconfiguring != nullptr;
   r.samples.reserve(static_cast<size_t>(sim.num_steps()) + 1);
   ProgressData pd{&options, sim.duration()};
   const auto start = std::chrono::steady_clock::now();
@@ -64,6 +68,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
                      &pd, options.stop);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!r.finished()) r.message = sim.message();
+  if (reconfiguring) r.reconfigurations = reconfiguring->reconfigurations();
   r.metrics = ComputeMetrics(r.samples, r.dt, scenario.simulation.metrics_from,
                              r.finished() ? LastSample::kFinalState : LastSample::kApplied);
   r.metrics.steps = sim.step_index();
@@ -85,6 +90,7 @@ std::string TimeseriesHeader(const RunResult& r) {
     h += ",x_meas,y_meas,z_meas,phi_meas,theta_meas,psi_meas,u_meas,v_meas,w_meas,p_meas,"
          "q_meas,r_meas";
   }
+  if (r.logs_reconfiguration) h += ",reconfiguration";
   return h;
 }
 
@@ -107,6 +113,11 @@ void TimeseriesRow(const RunResult& r, const Sample& s, std::vector<double>* row
   if (r.logs_measured) {
     put(s.eta_measured);
     put(s.nu_measured);
+  }
+  if (r.logs_reconfiguration) {  // the switches made by t (each at a control instant)
+    int made = 0;
+    for (const Reconfiguration& e : r.reconfigurations) made += e.t <= s.t ? 1 : 0;  // NaN: not
+    row->push_back(made);
   }
 }
 
@@ -149,6 +160,34 @@ std::string MetricsJson(const RunResult& r) {
   j["metrics_from_s"] = m.from_s;
   j["steps_per_second"] = r.steps_per_second;
   for (const MetricField& f : kMetricFields) j[std::string(f.key)] = f.Value(m);
+  if (r.logs_reconfiguration) {  // the switches made (a run that ended before one: not listed)
+    const auto configuration = [](const ControllerConfiguration& c) {
+      nlohmann::ordered_json x;
+      x["task"] = DofListString(c.task);
+      x["solution"] = SolutionName(c.freed);
+      x["exact_H"] = c.exact_H;
+      return x;
+    };
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const Reconfiguration& e : r.reconfigurations) {
+      if (std::isnan(e.t)) continue;
+      nlohmann::ordered_json x;
+      x["t"] = e.t;
+      std::vector<std::string> failed;
+      for (int k : e.failed) failed.push_back(r.thruster_names[static_cast<size_t>(k)]);
+      x["failed"] = failed;
+      x["fault_at"] = e.fault_at;
+      x["from"] = configuration(e.from);
+      x["to"] = configuration(e.to);
+      x["reduced_task"] = e.reduced;
+      nlohmann::ordered_json candidates = nlohmann::ordered_json::array();
+      for (const ControllerConfiguration& c : e.candidates) candidates.push_back(configuration(c));
+      x["candidates"] = candidates;
+      x["reason"] = e.reason;
+      list.push_back(x);
+    }
+    j["reconfigurations"] = list;
+  }
   return j.dump(2) + "\n";
 }
 

@@ -1741,3 +1741,36 @@ cases:
     args: ["merge", "studies", "--no-plots"]
     exit: 2
     message: "studies: not a folder handy wrote"
+  # controller.reconfiguration (docs/reconfiguration.md)
+  - name: reconfiguration_policy_unknown
+    args: ["run", "scenarios/rsm-paper-t4-failure.yaml", "--set", "controller.reconfiguration.policy=always"]
+    exit: 2
+    message: ["--set controller.reconfiguration.policy", "off", "best"]
+  - name: reconfiguration_delay_negative
+    args: ["run", "scenarios/rsm-paper-t4-failure.yaml", "--set", "controller.reconfiguration.detection_delay=-0.5"]
+    exit: 2
+    message: "--set controller.reconfiguration.detection_delay"
+  - name: reconfiguration_transition_nan
+    args: ["run", "scenarios/rsm-paper-t4-failure.yaml", "--set", "controller.reconfiguration.transition=.nan"]
+    exit: 2
+    message: "--set controller.reconfiguration.transition"
+  - name: reconfiguration_integral_unknown
+    args: ["run", "scenarios/rsm-paper-t4-failure.yaml", "--set", "controller.reconfiguration.integral=keep"]
+    exit: 2
+    message: ["--set controller.reconfiguration.integral", "carry", "reset"]
+  - name: reconfiguration_without_faults
+    args: ["run", "scenarios/rsm-paper-t4-failure.yaml", "--set", "faults=[]"]
+    exit: 2
+    message: ["controller.reconfiguration.policy", "faults: is empty"]
+  - name: reconfiguration_thruster_twice
+    args: ["run", "scenarios/rsm-paper-t4-failure.yaml", "--set", "faults=[{thruster: T4, at: 60}, {thruster: T4, at: 70, force: 1}]"]
+    exit: 2
+    message: ["faults[1].thruster", "T4 fails twice"]
+  - name: reconfiguration_nothing_left
+    args: ["run", "scenarios/rsm-paper-t4-failure.yaml", "--set", "faults=[{thruster: T1, at: 10}, {thruster: T2, at: 20}, {thruster: T3, at: 30}]"]
+    exit: 2
+    message: ["faults[2]", "cannot be controlled"]
+  - name: reconfiguration_with_blend
+    args: ["run", "scenarios/rsm-paper-t4-failure.yaml", "--set", "controller.blend.policy=constant"]
+    exit: 2
+    message: ["controller.reconfiguration.policy", "blend"]

@@ -182,6 +182,31 @@ TEST(Solutions, FailedVerticalHasNoSolutionAndSaysWhy) {
   EXPECT_NE(heave.reasons[0].find("yaw: rule 3"), std::string::npos) << heave.reasons[0];
 }
 
+// What reconfiguration after T4's failure picks: the parts of the paper task still possible,
+// best first. Both keep two task DOFs; surge and sway (by yaw) keep two translations, surge and
+// yaw one, so the position of E comes first.
+TEST(Solutions, RankedReducedTasksOfRsmWithoutT4) {
+  const DofMask h_OB = Mask({kSurge, kYaw});  // T1, T2 left; T3 makes heave and roll together
+  const std::vector<PossibleTask> ranked = RankedReducedTasks(h_OB, kPaperTask, kPaperE);
+  ASSERT_EQ(ranked.size(), 2u);
+  EXPECT_EQ(ranked[0].task, Mask({kSurge, kSway}));
+  EXPECT_EQ(ranked[0].solution, "yaw");
+  EXPECT_EQ(ranked[1].task, Mask({kSurge, kYaw}));
+  EXPECT_EQ(ranked[1].solution, "none");
+  // A task that is a part of a possible one: its own solution (no compensation for surge).
+  const std::vector<PossibleTask> surge = RankedReducedTasks(h_OB, Mask({kSurge}), kPaperE);
+  ASSERT_EQ(surge.size(), 1u);  // both maximal tasks give surge: listed once
+  EXPECT_EQ(surge[0].task, Mask({kSurge}));
+  EXPECT_EQ(surge[0].solution, "none");
+  // More task DOFs kept first: surge, sway, yaw by roll before anything with two.
+  const std::vector<PossibleTask> rsm =
+      RankedReducedTasks(testing::RsmActuated(), Mask({kSurge, kSway, kPitch, kYaw}), kPaperE);
+  ASSERT_FALSE(rsm.empty());
+  EXPECT_EQ(rsm[0].task, Mask({kSurge, kSway, kYaw}));
+  EXPECT_EQ(rsm[0].solution, "roll");
+  for (size_t i = 1; i < rsm.size(); ++i) EXPECT_LE(rsm[i].task.sum(), rsm[i - 1].task.sum());
+}
+
 // BlueROV2: surge, sway, heave, roll and yaw independent, so the paper's task misses nothing.
 TEST(Solutions, BlueRov2NeedsNoCompensation) {
   const SolutionSet set = EnumerateSolutions(ActuatedOf("bluerov2.yaml"), kPaperTask, kPaperE);

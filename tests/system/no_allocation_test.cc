@@ -3,8 +3,8 @@
 // thrusters, with the plant's effects (thruster response, faults, noise, delay, a control
 // period of several steps), make no heap call (testing/allocation_counter.h counts them), nor 1500
 // steps through an eased junction (positions by quadrature, the LOS projection onto an easement)
-// with H_p, LOS and SMC. Each controller kind's Step alone is covered by the controller contract
-// (tests/control).
+// with H_p, LOS and SMC, nor the steps across a reconfiguration after a thruster failure. Each
+// controller kind's Step alone is covered by the controller contract (tests/control).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -12,6 +12,7 @@
 
 #include "handy/control/handy_controller.h"
 #include "handy/control/los_controller.h"
+#include "handy/control/reconfiguring_controller.h"
 #include "handy/control/sliding_mode_controller.h"
 #include "handy/sim/simulator.h"
 #include "testing/allocation_counter.h"
@@ -155,6 +156,48 @@ TEST(NoAllocation, SimulatorStepAndRunWithThePlantsEffects) {
   sc.sensors.delay = 2;
   sc.control_every = 3;
   ExpectSimulatorAllocationFree(std::make_shared<const VehicleModel>(p), true, sc);
+}
+
+// Reconfiguration after T4's failure (control/reconfiguring_controller.h): the steps across the
+// switch at 5.5 s (failure at 5 s, told 0.5 s later), with the bumpless offset decaying, make no
+// heap call, in Simulator::Step and in a whole Run with a reserved log.
+TEST(NoAllocation, SimulatorStepAndRunAcrossAReconfiguration) {
+  HANDY_SKIP_WITHOUT_ALLOCATION_COUNTER();
+  const auto model = testing::RsmModel();
+  const auto scan = testing::PaperScan();
+  ReconfigurationParams r;
+  r.policy = ReconfigurationPolicy::kBest;
+  r.detection_delay = 0.5;
+  ReconfiguringController controller(
+      model, testing::PaperControllerParams(testing::RollCompensation()), {{3, 5.0, 1.0}}, r);
+  SimulationConfig sc = testing::PaperStart(Vector3(0.0, 0.05, 2.0));
+  sc.duration = 10.0;
+  sc.faults = {{3, 5.0, 1.0}};
+  Simulator sim(*model, controller, *scan, sc);
+  Sample s;
+  long counted = 0;
+  SimulationStatus st = SimulationStatus::kRunning;
+  {
+    testing::AllocationWindow w;
+    while (st == SimulationStatus::kRunning) st = sim.Step(&s);
+    counted = w.count();
+  }
+  EXPECT_EQ(st, SimulationStatus::kFinished) << sim.message();
+  EXPECT_EQ(controller.stage(), 1);
+  EXPECT_DOUBLE_EQ(controller.reconfigurations()[0].t, 5.5);
+  EXPECT_EQ(counted, 0);
+  sim.Reset();
+  EXPECT_EQ(controller.stage(), 0);
+  std::vector<Sample> log;
+  log.reserve(static_cast<size_t>(sim.num_steps()) + 1);
+  {
+    testing::AllocationWindow w;
+    st = sim.Run(&log);
+    counted = w.count();
+  }
+  EXPECT_EQ(st, SimulationStatus::kFinished) << sim.message();
+  EXPECT_EQ(controller.stage(), 1);
+  EXPECT_EQ(counted, 0);
 }
 
 }  // namespace

@@ -92,6 +92,16 @@ struct PossibleTask {
 /// The maximal possible tasks for h_OB and E (no possible task contains another).
 std::vector<PossibleTask> MaximalPossibleTasks(const DofMask& h_OB, const Vector3& E);
 
+/// The parts of `task` that h_OB can still do at E, best first, each with the solution that does
+/// it (the first of EnumerateSolutions giving up nothing; "none" when nothing is missing): the
+/// intersections of `task` with the maximal possible tasks (MaximalPossibleTasks), each once,
+/// empty ones left out, ranked by the task DOFs kept (more first), then the translations kept
+/// (the task is where E goes, and the method gives up rotations to keep translations, paper
+/// section 4), then MaximalPossibleTasks' order. `handy solutions` lists them in this order when
+/// the task has no solution; the reconfiguring controller picks the first.
+std::vector<PossibleTask> RankedReducedTasks(const DofMask& h_OB, const DofMask& task,
+                                             const Vector3& E);
+
 /// Resolves a scenario's controller.solution: "none", "auto", or a '+'-joined set of rotations
 /// ("roll", "yaw+pitch"). Returns the freed-rotation mask and writes a sentence saying which
 /// solution was picked (and why, for "auto": fewest task DOFs given up, then Algorithm 1

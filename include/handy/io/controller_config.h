@@ -20,6 +20,7 @@
 #include "handy/control/handy_controller.h"
 #include "handy/control/los_controller.h"
 #include "handy/control/open_loop_controller.h"
+#include "handy/control/reconfiguring_controller.h"
 #include "handy/control/sliding_mode_controller.h"
 #include "handy/io/yaml_reader.h"
 
@@ -58,11 +59,14 @@ struct HandyConfig {
   /// Its freed_rotations are set by the builder from `solution`.
   HandyControllerParams params;
   BlendConfig blend;
+  /// After a thruster failure of `faults:` (docs/reconfiguration.md); off by default.
+  ReconfigurationParams reconfiguration;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("solution", &solution, kRequired);
     params.Serialize(a);
     a->Visit("blend", &blend);
+    a->Visit("reconfiguration", &reconfiguration);
   }
 };
 

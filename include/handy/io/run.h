@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "handy/control/reconfiguring_controller.h"
 #include "handy/io/output_folder.h"  // CheckOutputFolder
 #include "handy/io/scenario.h"
 #include "handy/sim/metrics.h"
@@ -50,6 +51,10 @@ struct RunResult {
   /// The controller was not given the true state (noise or delay): the timeseries has the
   /// measured eta and nu columns.
   bool logs_measured = false;
+  /// The controller reconfigures after failures (controller.reconfiguration): the timeseries has
+  /// the `reconfiguration` column, metrics.json the switches.
+  bool logs_reconfiguration = false;
+  std::vector<Reconfiguration> reconfigurations;  ///< planned switches; t set for those made
   std::vector<Sample> samples;  ///< t_0 .. t_N (a failed run: up to the failing step)
   Metrics metrics;              ///< steps and sim_time_s are the simulator's
   double wall_time_s = 0.0;     ///< [s] simulation only
@@ -71,8 +76,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
 void WriteRunFolder(const RunResult& result, const std::filesystem::path& dir, bool force);
 
 /// The exact timeseries.csv header of a run (no newline): the columns of every run, F_cmd_<name>
-/// after the F_<name> when logs_commands, the measured state x_meas..r_meas at the end when
-/// logs_measured.
+/// after the F_<name> when logs_commands, the measured state x_meas..r_meas when logs_measured,
+/// and `reconfiguration` (the switches made so far) last when logs_reconfiguration.
 std::string TimeseriesHeader(const RunResult& result);
 /// The values of one row of the timeseries, in the header's order (saturated as 0 or 1).
 void TimeseriesRow(const RunResult& result, const Sample& sample, std::vector<double>* row);
