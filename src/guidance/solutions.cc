@@ -322,7 +322,7 @@ std::vector<PossibleTask> MaximalPossibleTasks(const DofMask& h_OB, const Vector
 
 std::vector<PossibleTask> RankedReducedTasks(const DofMask& h_OB, const DofMask& task,
                                              const Vector3& E) {
-  CheckMask(task, "controller.task");
+  CheckMask(task, "task");
   std::vector<PossibleTask> ranked;
   for (const PossibleTask& p : MaximalPossibleTasks(h_OB, E)) {
     const DofMask part = task.cwiseProduct(p.task);

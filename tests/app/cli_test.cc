@@ -101,7 +101,7 @@ INSTANTIATE_TEST_SUITE_P(
                "",
                "--set controller.foo: unknown key (valid keys under controller: kind, solution, "
                "task, tracking_point, K, Kp, Ki, exact_H, inner_loop, sliding_mode, "
-               "super_twisting, bounded, blend)"}));
+               "super_twisting, bounded, blend, reconfiguration)"}));
 
 TEST(Cli, NumericallyFailingRunExits3WithTimeAndVariable) {
   TempDir dir;

@@ -88,7 +88,7 @@ TEST(Scenario, ErrorsNameTheFileOrTheOverride) {
   EXPECT_EQ(ErrorOf(hp, {"controller.foo=1"}),
             "--set controller.foo: unknown key (valid keys under controller: kind, solution, "
             "task, tracking_point, K, Kp, Ki, exact_H, inner_loop, sliding_mode, "
-            "super_twisting, bounded, blend)");
+            "super_twisting, bounded, blend, reconfiguration)");
   EXPECT_EQ(ErrorOf(hp, {"simulation.dt=-1"}),
             "--set simulation.dt: expected a number > 0 [s], got -1");
   EXPECT_EQ(ErrorOf(hp, {"vehicle.mass=-1"}),
