@@ -2,12 +2,15 @@
 // step_benchmark's BM_ControlStep: HandyController::Step (guidance, inner loop, allocation)
 // with each inner loop (control/inner_loop.h) for H_p and H_r, with a bounded compensation
 // (guidance/kinematic_guidance.h), and BlendController::Step (two Handy laws, one
-// allocation) with each policy. Run pinned (taskset -c 1) with repetitions; figures go in
+// allocation) with each policy, and ReconfiguringController::Step before and after its
+// switch (control/reconfiguring_controller.h: RSM without T4, surge and sway by yaw, three
+// thrusters and the stuck wrench). Run pinned (taskset -c 1) with repetitions; figures go in
 // the notes, tests never assert timings.
 #include <benchmark/benchmark.h>
 
 #include "handy/control/blend_controller.h"
 #include "handy/control/handy_controller.h"
+#include "handy/control/reconfiguring_controller.h"
 #include "testing/fixtures.h"
 
 namespace handy {
@@ -63,6 +66,19 @@ void BM_BlendControlStep(benchmark::State& state) {
   Loop(state, ctl);
 }
 BENCHMARK(BM_BlendControlStep)->Arg(0)->Arg(1)->ArgName("policy")->MinWarmUpTime(0.5);
+
+void BM_ReconfiguringControlStep(benchmark::State& state) {
+  HandyControllerParams p;
+  p.freed_rotations(3) = 1.0;  // H_p before the switch
+  ReconfigurationParams r;
+  r.policy = ReconfigurationPolicy::kBest;
+  // switched: 0, T4 fails after the sampled instant (the nominal step); 1, before it (the
+  // reduced task's step, the bumpless offset decayed after the warm-up).
+  const double at = state.range(0) == 0 ? 1000.0 : 0.0;
+  ReconfiguringController ctl(testing::RsmModel(), p, {{3, at, 0.0}}, r);
+  Loop(state, ctl);
+}
+BENCHMARK(BM_ReconfiguringControlStep)->Arg(0)->Arg(1)->ArgName("switched")->MinWarmUpTime(0.5);
 
 }  // namespace
 }  // namespace handy
