@@ -4,7 +4,8 @@
 // T1-T3 can do). The run ends with a finite state; the switch is logged in metrics.json and as
 // the timeseries' `reconfiguration` column; what remains of the task (the horizontal position
 // of E) is tracked within the bounds below; the applied wrench has no jump at the switch beyond
-// an ordinary step; without reconfiguration the same failure loses the track; a failure the run
+// an ordinary step; it holds with noise, a 50 Hz controller and a longer detection delay;
+// without reconfiguration the same failure loses the track; a failure the run
 // never reaches leaves the run the nominal one bit for bit.
 #include <gtest/gtest.h>
 
@@ -133,6 +134,23 @@ TEST(Reconfiguration, SwitchesBumplessly) {
   EXPECT_GT(hard_jump, 3.0 * ordinary);
   // The hard switch tracks no worse: the offset only shapes the transient.
   EXPECT_LT(PeakHorizontal(hard, kSwitch + 10.0, 1e9), 0.0145);
+}
+
+// Less perfect: the controller at 50 Hz on noisy measurements (2 mm, 2 mrad, 2 mm/s, 2 mrad/s),
+// told 1 s after the failure. The switch is at the first control instant at or after 61 s; the
+// run ends finite and E's horizontal error from 10 s after the switch stays within 1.5 times
+// the 10.5 mm measured (seed 3).
+TEST(Reconfiguration, HoldsWithNoiseAControllerAt50HzAndALongerDelay) {
+  const RunResult r =
+      RunT4({"simulation.control_every=2", "sensors={noise: {eta: 0.002, nu: 0.002}, seed: 3}",
+             "controller.reconfiguration.detection_delay=1"});
+  ASSERT_TRUE(r.finished()) << r.message;
+  ASSERT_EQ(r.reconfigurations.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.reconfigurations[0].t, 61.0);
+  EXPECT_EQ(r.samples.size(), 15771u);  // to the end, 157.70 s
+  EXPECT_TRUE(r.logs_measured);
+  for (const Sample& s : r.samples) ASSERT_TRUE(s.eta.allFinite() && s.nu.allFinite()) << s.t;
+  EXPECT_LT(PeakHorizontal(r, 71.0, 1e9), 0.016);
 }
 
 // Without reconfiguration (the controller not told), H_p keeps allocating to the dead T4: the
