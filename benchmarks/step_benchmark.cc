@@ -96,6 +96,22 @@ void BM_PlantRk4Step(benchmark::State& state) {
 }
 BENCHMARK(BM_PlantRk4Step)->MinWarmUpTime(0.5);
 
+// The quaternion plant's RK4 step (simulation.attitude: quaternion) from the same state.
+void BM_PlantRk4StepQuaternion(benchmark::State& state) {
+  auto model = testing::RsmModel();
+  Vector13 x;
+  x << 10.1, 0.4, 1.8, QuaternionFromEuler(Vector3(0.1, 0.02, 0.6)), 0.25, -0.02, 0.01, 0.05, 0.01,
+      0.16;
+  Vector6 tau;
+  tau << 1.2, 0.0, 6.0, 0.1, 0.0, 0.05;
+  const Vector3 vc = Vector3::Zero();
+  for (auto _ : state) {
+    Vector13 y = PlantRk4StepQuaternion(*model, x, tau, tau, tau, vc, 0.01);
+    benchmark::DoNotOptimize(y);
+  }
+}
+BENCHMARK(BM_PlantRk4StepQuaternion)->MinWarmUpTime(0.5);
+
 void BM_ClosedLoopStep(benchmark::State& state) {
   auto model = testing::RsmModel();
   const auto params = PaperParams(static_cast<int>(state.range(0)));
@@ -113,6 +129,27 @@ void BM_ClosedLoopStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ClosedLoopStep)->Arg(1)->Arg(2)->ArgName("solution")->MinWarmUpTime(0.5);
+
+// The same closed-loop step (H_p) with the quaternion plant.
+void BM_ClosedLoopStepQuaternionPlant(benchmark::State& state) {
+  auto model = testing::RsmModel();
+  const auto params = PaperParams(1);
+  HandyController ctl(model, params);
+  auto traj = MakeSeabedScan({});
+  SimulationConfig sc = PaperStart(params);
+  sc.attitude = PlantAttitude::kQuaternion;
+  Simulator sim(*model, ctl, *traj, sc);
+  Sample s;
+  for (auto _ : state) {
+    if (sim.Step(&s) != SimulationStatus::kRunning) {
+      state.PauseTiming();
+      sim.Reset();
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_ClosedLoopStepQuaternionPlant)->MinWarmUpTime(0.5);
 
 // The closed-loop step with the plant's effects: range 0 nominal (as BM_ClosedLoopStep), 1
 // every thruster with a lag of 0.1 s, 2 noise on every DOF of eta and nu, 3 both (the issue's

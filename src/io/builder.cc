@@ -282,6 +282,7 @@ BuiltScenario BuildScenario(const Scenario& s) {
   }
   // The plant apart from the controller (docs/plant.md): all off by default.
   c.control_every = s.simulation.control_every;
+  c.attitude = s.simulation.attitude;
   c.plant = BuildPlant(s, *b.model);
   c.faults = BuildFaults(s, c.plant ? *c.plant : *b.model);
   if (const auto* h = std::get_if<HandyConfig>(&s.controller); h && h->reconfiguration.active()) {

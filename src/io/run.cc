@@ -59,6 +59,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   r.logs_commands = sim.plant().forces_differ();
   r.logs_measured = sim.sensing();
+  r.logs_quaternion = sim.plant().attitude() == PlantAttitude::kQuaternion;
   const auto* reconfiguring = dynamic_cast<const ReconfiguringController*>(b.controller.get());
   r.logs_reconfiguration = reconfiguring != nullptr;
   r.samples.reserve(static_cast<size_t>(sim.num_steps()) + 1);
@@ -90,6 +91,7 @@ std::string TimeseriesHeader(const RunResult& r) {
     h += ",x_meas,y_meas,z_meas,phi_meas,theta_meas,psi_meas,u_meas,v_meas,w_meas,p_meas,"
          "q_meas,r_meas";
   }
+  if (r.logs_quaternion) h += ",q_w,q_x,q_y,q_z";
   if (r.logs_reconfiguration) h += ",reconfiguration";
   return h;
 }
@@ -114,6 +116,7 @@ void TimeseriesRow(const RunResult& r, const Sample& s, std::vector<double>* row
     put(s.eta_measured);
     put(s.nu_measured);
   }
+  if (r.logs_quaternion) put(s.quaternion);
   if (r.logs_reconfiguration) {  // the switches made by t (each at a control instant)
     int made = 0;
     for (const Reconfiguration& e : r.reconfigurations) made += e.t <= s.t ? 1 : 0;  // NaN: not

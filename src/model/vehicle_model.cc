@@ -196,6 +196,21 @@ Vector6 VehicleModel::Acceleration(const Vector6& eta, const Vector6& nu, const 
                    M_A_ * nu_c_dot);
 }
 
+Vector6 VehicleModel::AccelerationFromRotation(const Matrix3& R, const Vector6& nu,
+                                               const Vector6& tau,
+                                               const Vector3& current_ned) const noexcept {
+  const Vector6 g = RestoringFromRotation(R);
+  if (current_ned.isZero(0.0)) return M_inv_ * (tau - Coriolis(nu) - Damping(nu) - g);
+  // As above (Fossen 2021, section 10.3), with R in place of J1.
+  const Vector3 vc_body = R.transpose() * current_ned;
+  Vector6 nu_r = nu;
+  nu_r.head<3>() -= vc_body;
+  Vector6 nu_c_dot = Vector6::Zero();
+  nu_c_dot.head<3>() = -nu.tail<3>().cross(vc_body);
+  return M_inv_ * (tau - CoriolisRigidBody(nu) - CoriolisAddedMass(nu_r) - Damping(nu_r) - g +
+                   M_A_ * nu_c_dot);
+}
+
 Vector12 VehicleModel::StateDerivative(const Vector12& x, const EulerTrig& c, const Vector6& tau,
                                        const Vector3& current_ned) const noexcept {
   const Vector6 eta = x.head<6>(), nu = x.tail<6>();

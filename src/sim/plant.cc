@@ -3,17 +3,20 @@
 #include <cmath>
 #include <string>
 
+#include "handy/common/angles.h"
 #include "handy/common/error.h"
 #include "handy/sim/plant_step.h"
 
 namespace handy {
 
-Plant::Plant(const VehicleModel& model, std::vector<ThrusterFault> faults, double h, bool own_model)
+Plant::Plant(const VehicleModel& model, std::vector<ThrusterFault> faults, double h, bool own_model,
+             PlantAttitude attitude)
     : model_(model),
       faults_(std::move(faults)),
       h_(h),
       dynamics_(model.params().thrusters, h),
-      own_model_(own_model) {
+      own_model_(own_model),
+      attitude_(attitude) {
   for (size_t i = 0; i < faults_.size(); ++i) {
     const ThrusterFault& f = faults_[i];
     const std::string key = "faults[" + std::to_string(i) + "]";
@@ -35,7 +38,25 @@ Plant::Plant(const VehicleModel& model, std::vector<ThrusterFault> faults, doubl
 void Plant::Reset(const Vector6& eta0, const Vector6& nu0) noexcept {
   x_.head<6>() = eta0;
   x_.tail<6>() = nu0;
+  q_ = QuaternionFromEuler(eta0.tail<3>());
   started_ = false;
+}
+
+void Plant::StepQuaternion(const Vector6& tau_start, const Vector6& tau_mid, const Vector6& tau_end,
+                           const Vector3& current_ned) noexcept {
+  Vector13 xq;
+  xq << x_.head<3>(), q_, x_.tail<6>();
+  xq = PlantRk4StepQuaternion(model_, xq, tau_start, tau_mid, tau_end, current_ned, h_);
+  q_ = xq.segment<4>(3);
+  const Vector3 euler = EulerFromRotation(RotationFromQuaternion(q_));
+  x_.head<3>() = xq.head<3>();
+  x_.tail<6>() = xq.tail<6>();
+  // Roll and yaw continuous, as the Euler plant's (the log's yaw is unwrapped): each new angle is
+  // the previous one plus the smallest turn to it. Pitch is in [-90, 90] deg; passing through
+  // ±90 deg, roll and yaw turn by 180 deg at once (the same attitude in Euler angles).
+  x_(3) += Ssa(euler.x() - x_(3));
+  x_(4) = euler.y();
+  x_(5) += Ssa(euler.z() - x_(5));
 }
 
 void Plant::ApplyFaults(double t, ThrustVector* F) const noexcept {
@@ -60,7 +81,9 @@ void Plant::StepForces(const EulerTrig& c, const ThrustVector& u, double t,
                        const Vector3& current_ned, ThrustVector* F_t) noexcept {
   if (!forces_differ_) {  // the commanded forces, held over the step
     *F_t = u;
-    x_ = PlantRk4Step(model_, x_, c, Wrench(u), current_ned, h_);
+    const Vector6 tau = Wrench(u);
+    if (attitude_ == PlantAttitude::kQuaternion) return StepQuaternion(tau, tau, tau, current_ned);
+    x_ = PlantRk4Step(model_, x_, c, tau, current_ned, h_);
     return;
   }
   if (!started_) {  // the run starts with the thrusters at their first command's target
@@ -73,6 +96,9 @@ void Plant::StepForces(const EulerTrig& c, const ThrustVector& u, double t,
   ApplyFaults(t + 0.5 * h_, &F_mid);
   ApplyFaults(t + h_, &F_end);
   F_ = F_end;
+  if (attitude_ == PlantAttitude::kQuaternion) {
+    return StepQuaternion(Wrench(*F_t), Wrench(F_mid), Wrench(F_end), current_ned);
+  }
   x_ = PlantRk4Step(model_, x_, c, Wrench(*F_t), Wrench(F_mid), Wrench(F_end), current_ned, h_);
 }
 

@@ -41,8 +41,10 @@ Simulator::Simulator(const VehicleModel& model, Controller& controller,
       config_(config),
       plant_(config.plant ? *config.plant : model, config.faults,
              config.dt > 0.0 && std::isfinite(config.dt) ? config.dt : 1.0,  // dt checked below
-             config.plant != nullptr),
+             config.plant != nullptr, config.attitude),
       sensors_(config.sensors) {
+  quaternion_ = config_.attitude == PlantAttitude::kQuaternion;
+  check_pitch_ = !quaternion_ || controller_.uses_euler_rates();
   RequireNumber("dt", config_.dt, Positive("s"));
   if (std::isnan(config_.duration) || std::isinf(config_.duration)) {
     throw ConfigError("duration", "expected a finite duration [s]");
@@ -53,7 +55,7 @@ Simulator::Simulator(const VehicleModel& model, Controller& controller,
         fmt::format("expected a whole number of plant steps >= 1, got {}", config_.control_every));
   }
   if (!config_.eta0.allFinite()) throw ConfigError("eta0", "the initial pose is not finite");
-  if (std::abs(config_.eta0(kPitch)) > config_.max_pitch) {  // J2 (eq. 2c) singular at ±90 deg
+  if (check_pitch_ && std::abs(config_.eta0(kPitch)) > config_.max_pitch) {  // J2 (eq. 2c)
     throw ConfigError("eta0", fmt::format("the initial pitch ({:.2f} deg) is beyond the "
                                           "Euler-angle limit of ±{:.1f} deg (J2 of eq. 2c is "
                                           "singular at ±90 deg)",
@@ -112,12 +114,19 @@ SimulationStatus Simulator::Check(double t) noexcept {
       }
     }
   }
-  if (std::abs(x(4)) > config_.max_pitch) {  // theta stays in (-90, 90) deg up to J2's singularity
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "t = %.3f s: pitch reached %.2f deg, at the Euler-angle singularity of J2 "
-                  "(eq. 2c, theta = ±90 deg)",
-                  t, Deg(x(4)));
+  if (check_pitch_ && std::abs(x(4)) > config_.max_pitch) {  // J2 singular at theta = ±90 deg
+    char buf[192];
+    if (quaternion_) {  // the plant has no singularity there; the controller's law has
+      std::snprintf(buf, sizeof buf,
+                    "t = %.3f s: pitch reached %.2f deg, at the singularity of the controller's "
+                    "J2 (eq. 2c, theta = ±90 deg; the quaternion plant has none)",
+                    t, Deg(x(4)));
+    } else {
+      std::snprintf(buf, sizeof buf,
+                    "t = %.3f s: pitch reached %.2f deg, at the Euler-angle singularity of J2 "
+                    "(eq. 2c, theta = ±90 deg)",
+                    t, Deg(x(4)));
+    }
     message_ = buf;
     return SimulationStatus::kSingularAttitude;
   }
@@ -178,7 +187,7 @@ bool IsFinite(const Sample& s) noexcept {
          std::isfinite(s.ref.arc_length) && s.eta_E.allFinite() && s.error.allFinite() &&
          c.u.allFinite() && c.tau.allFinite() && c.tau_c.allFinite() && c.nu_c.allFinite() &&
          c.nu_c_dot.allFinite() && s.force.allFinite() && s.eta_measured.allFinite() &&
-         s.nu_measured.allFinite();
+         s.nu_measured.allFinite() && s.quaternion.allFinite();
 }
 
 SimulationStatus Simulator::Step(Sample* s) noexcept {
@@ -203,6 +212,7 @@ SimulationStatus Simulator::Step(Sample* s) noexcept {
     s->eta_measured = measured_.eta;
     s->nu_measured = measured_.nu;
   }
+  if (quaternion_) s->quaternion = plant_.quaternion();
   // The plant over [t_k, t_k + dt] by RK4, the commands held (zero-order hold).
   plant_.Step(c, s->control.u, s->control.tau, t_, config_.current_ned, &s->force);
   ++k_;
@@ -251,6 +261,7 @@ SimulationStatus Simulator::Run(std::vector<Sample>* log, void (*progress)(doubl
     }
     controller_.Step(in, 0.0, &last.control);
     last.force = plant_.Forces(last.control.u, t_);
+    if (quaternion_) last.quaternion = plant_.quaternion();
     log->push_back(last);
   }
   return st;

@@ -1681,6 +1681,14 @@ cases:
     args: ["run", "scenarios/paper-hp.yaml", "--set", "simulation.control_every=2.5"]
     exit: 2
     message: "--set simulation.control_every"
+  - name: set_attitude_unknown
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "simulation.attitude=quaternions"]
+    exit: 2
+    message: ["--set simulation.attitude", "euler", "quaternion"]
+  - name: set_attitude_number
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "simulation.attitude=1"]
+    exit: 2
+    message: ["--set simulation.attitude", "euler", "quaternion"]
   - name: set_fault_unknown_thruster
     args: ["run", "scenarios/paper-hp.yaml", "--set", "faults=[{thruster: T9, at: 1}]"]
     exit: 2

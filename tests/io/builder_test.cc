@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -177,6 +178,40 @@ TEST(PlantKeys, TheTimeseriesGainsItsColumnsOnlyWhenOn) {
   TimeseriesRow(noisy, noisy.samples[10], &row);
   EXPECT_EQ(row.back(), noisy.samples[10].nu_measured(5));
   EXPECT_NE(row.back(), noisy.samples[10].nu(5));
+  EXPECT_EQ(TimeseriesHeader(nominal).find("q_w"), std::string::npos);
+}
+
+// simulation.attitude: quaternion reaches the plant; the run is the Euler plant's to the RK4
+// error (the paper task's first 50 s, through the first turn: the first rail alone keeps the
+// attitude exactly level, where both plants give the same numbers), the timeseries ends with
+// the unit quaternion, and the resolved scenario reads back to the same run.
+TEST(PlantKeys, TheQuaternionPlantIsChosenByItsKey) {
+  const BuiltScenario b = BuildScenario(LoadScenario(kHp, {"simulation.attitude=quaternion"}));
+  EXPECT_EQ(b.sim.attitude, PlantAttitude::kQuaternion);
+  EXPECT_EQ(BuildScenario(LoadScenario(kHp)).sim.attitude, PlantAttitude::kEuler);
+  const RunResult euler = RunShort({"simulation.duration=50"});
+  const RunResult quat = RunShort({"simulation.duration=50", "simulation.attitude=quaternion"});
+  ASSERT_EQ(euler.samples.size(), 5001u);
+  ASSERT_EQ(euler.samples.size(), quat.samples.size());
+  double d = 0.0;
+  for (size_t k = 0; k < euler.samples.size(); ++k) {
+    d = std::max(d, (euler.samples[k].eta_E - quat.samples[k].eta_E).head<3>().norm());
+  }
+  EXPECT_GT(d, 0.0);  // another integrator
+  EXPECT_LT(d, 1e-7);
+  const std::string h = TimeseriesHeader(quat);
+  EXPECT_EQ(h.substr(h.size() - 16), ",q_w,q_x,q_y,q_z");
+  std::vector<double> row;
+  TimeseriesRow(quat, quat.samples[100], &row);
+  EXPECT_NEAR(
+      Vector4(row[row.size() - 4], row[row.size() - 3], row[row.size() - 2], row.back()).norm(),
+      1.0, 1e-12);
+  const Scenario s = LoadScenario(kHp, {"simulation.duration=5", "simulation.attitude=quaternion"});
+  const std::string yaml = ResolvedScenarioYaml(s, BuildScenario(s));
+  EXPECT_NE(yaml.find("attitude: quaternion"), std::string::npos);
+  TempDir dir;
+  const RunResult again = RunScenario(LoadScenario(WriteFile(dir.path() / "r.yaml", yaml)));
+  ExpectSameRun(RunScenario(s), again);
 }
 
 TEST(PlantKeys, TheResolvedScenarioReadsBackToTheSameRun) {

@@ -204,3 +204,57 @@ TEST(Kinematics, InverseTrackingTransformIsEq16) {
 
 }  // namespace
 }  // namespace handy
+
+namespace handy {
+namespace {
+
+// Unit quaternions (Fossen 2021 section 2.2.2), checked against the Euler-angle forms they
+// replace in the quaternion plant: R(q(Theta)) = J1(Theta), the Euler angles read back from R,
+// and q_dot = T_q(q) omega against the central difference of q(Theta(t)) with Theta_dot = J2 omega.
+TEST(Quaternion, RotationOfTheEulerQuaternionIsJ1) {
+  Rng rng(7);
+  for (int k = 0; k < 500; ++k) {
+    const Vector3 angles = rng.Pose().tail<3>();
+    const Vector4 q = QuaternionFromEuler(angles);
+    EXPECT_NEAR(q.norm(), 1.0, 1e-15);
+    EXPECT_GE(q(0), 0.0);
+    const Matrix3 J1 = RotationBodyToNed(EulerTrig(angles));
+    ASSERT_LT((RotationFromQuaternion(q) - J1).cwiseAbs().maxCoeff(), 1e-15) << angles.transpose();
+  }
+}
+
+TEST(Quaternion, EulerAnglesReadBackFromTheRotation) {
+  Rng rng(8);
+  for (int k = 0; k < 500; ++k) {
+    const Vector3 angles(rng.Uniform(-3.1, 3.1), rng.Uniform(-1.5, 1.5), rng.Uniform(-3.1, 3.1));
+    const Vector3 back = EulerFromRotation(RotationBodyToNed(EulerTrig(angles)));
+    ASSERT_LT((back - angles).cwiseAbs().maxCoeff(), 1e-12) << angles.transpose();
+  }
+  // At pitch -90 deg exactly, roll and yaw are one angle (gimbal lock): the rotation read back
+  // is the same rotation, and pitch is -90 deg.
+  const Vector3 locked(0.3, -kPi / 2, 0.2);
+  const Matrix3 R = RotationBodyToNed(EulerTrig(locked));
+  const Vector3 back = EulerFromRotation(R);
+  EXPECT_NEAR(back.y(), -kPi / 2, 1e-7);
+  EXPECT_LT((RotationBodyToNed(EulerTrig(back)) - R).cwiseAbs().maxCoeff(), 1e-7);
+}
+
+TEST(Quaternion, RateMatchesCentralDifferenceAlongTheEulerMotion) {
+  Rng rng(9);
+  for (int k = 0; k < 500; ++k) {
+    // |angles| < 1 rad keeps q(0) > 0.5 on both sides of the difference (no sign flip).
+    const Vector3 angles = rng.Vec3(-1.0, 1.0);
+    const Vector3 w = rng.Vec3(-1.0, 1.0);
+    const Vector3 angles_dot = EulerRateMatrix(EulerTrig(angles)) * w;  // eq. (2c)
+    const Vector4 q = QuaternionFromEuler(angles);
+    const Vector4 fd = (QuaternionFromEuler(angles + kH * angles_dot) -
+                        QuaternionFromEuler(angles - kH * angles_dot)) /
+                       (2.0 * kH);
+    const Vector4 q_dot = QuaternionRate(q, w);
+    ASSERT_LT((q_dot - fd).cwiseAbs().maxCoeff(), kFdTol) << angles.transpose();
+    EXPECT_NEAR(q.dot(q_dot), 0.0, 1e-15);  // the rate keeps |q| = 1
+  }
+}
+
+}  // namespace
+}  // namespace handy

@@ -319,6 +319,30 @@ TEST(VehicleModel, CurrentEntersThroughTheRateOfTheRelativeVelocity) {
     }
 }
 
+// The quaternion plant's form (attitude as R, no Euler angles) is the same model: g from R
+// equals eq. (4.6) in Euler angles, and nu_dot from R equals nu_dot from eta, with and without a
+// current, off-centre CG and CB included.
+TEST(VehicleModel, TheRotationFormIsTheEulerForm) {
+  Rng rng(31);
+  VehicleParams p = RsmParams();
+  p.r_B = Vector3(0.01, -0.02, -0.03);  // every restoring moment component in play
+  p.r_G = Vector3(-0.02, 0.015, 0.0125);
+  p.linear_damping << -1.0, -2.0, -3.0, -0.1, -0.2, -0.3;
+  const VehicleModel model(p);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vector6 eta = rng.Pose();
+    const Vector6 nu = rng.Vec6(-0.5, 0.5);
+    const Vector6 tau = rng.Vec6(-10.0, 10.0);
+    const Matrix3 R = RotationBodyToNed(EulerTrig(eta.tail<3>()));
+    ASSERT_LT((model.RestoringFromRotation(R) - model.Restoring(eta)).cwiseAbs().maxCoeff(), 1e-12);
+    for (const Vector3& vc : {Vector3(Vector3::Zero()), rng.Vec3(-0.5, 0.5)}) {
+      const Vector6 a_euler = model.Acceleration(eta, nu, tau, vc);
+      const Vector6 a_rotation = model.AccelerationFromRotation(R, nu, tau, vc);
+      ASSERT_LT((a_rotation - a_euler).cwiseAbs().maxCoeff(), 1e-12) << "trial " << trial;
+    }
+  }
+}
+
 TEST(VehicleModel, CurrentBranchIsContinuousAtZeroCurrent) {
   // Acceleration's relative-velocity branch must agree with the still-water branch as v_c -> 0.
   const auto model = testing::RsmModel();

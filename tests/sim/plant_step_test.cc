@@ -70,5 +70,39 @@ TEST(PlantStep, PlantStepEqualsTheGenericRk4OnTheModel) {
   EXPECT_LT(worst, 1e-13);
 }
 
+// The quaternion plant's step and the Euler plant's are two RK4 discretisations of one ODE
+// (eq. 7 with p_dot = R v and the attitude as q or as Theta): from the same state they agree to
+// the RK4 local error, O(h^5), so halving h divides the difference by about 32 (at least 16
+// here); q stays unit.
+TEST(PlantStep, TheQuaternionStepIsTheEulerStepToTheLocalError) {
+  const auto model = testing::RsmModel();
+  testing::Rng rng(12);
+  const auto difference = [&](const Vector12& x, const Vector6& tau, const Vector3& vc, double h) {
+    const Vector12 euler = PlantRk4Step(*model, x, tau, vc, h);
+    Vector13 xq;
+    xq << x.head<3>(), QuaternionFromEuler(x.segment<3>(3)), x.tail<6>();
+    const Vector13 quat = PlantRk4StepQuaternion(*model, xq, tau, tau, tau, vc, h);
+    EXPECT_NEAR(quat.segment<4>(3).norm(), 1.0, 1e-15);
+    const Matrix3 R_euler = RotationBodyToNed(EulerTrig(euler.segment<3>(3)));
+    const Matrix3 R_quat = RotationFromQuaternion(quat.segment<4>(3));
+    return std::max({(euler.head<3>() - quat.head<3>()).cwiseAbs().maxCoeff(),
+                     (euler.tail<6>() - quat.tail<6>()).cwiseAbs().maxCoeff(),
+                     (R_euler - R_quat).cwiseAbs().maxCoeff()});
+  };
+  for (int n = 0; n < 50; ++n) {
+    Vector12 x;
+    x.head<6>() = rng.Pose();
+    x.tail<6>() = rng.Vec6(-0.5, 0.5);
+    const Vector6 tau = rng.Vec6(-10.0, 10.0);
+    const Vector3 vc = n % 2 ? rng.Vec3(-0.3, 0.3) : Vector3::Zero();
+    const double coarse = difference(x, tau, vc, 0.02), fine = difference(x, tau, vc, 0.01);
+    const double order = std::log2(coarse / fine);
+    // O(h^5): 4.3 to 5.0 observed over these states (not yet asymptotic at h = 0.02 for all);
+    // a wrong sign or term in either step leaves an O(h) or O(h^2) difference.
+    EXPECT_GT(order, 4.0) << "state " << n << ": " << coarse << " -> " << fine;
+    EXPECT_LT(order, 5.5) << "state " << n << ": " << coarse << " -> " << fine;
+  }
+}
+
 }  // namespace
 }  // namespace handy

@@ -1,10 +1,11 @@
 // The simulation step never touches the heap (fixed-size Eigen in the hot path): 1000 steps of
 // Simulator::Step and a whole Simulator::Run with a reserved log, with and without saturated
 // thrusters, with the plant's effects (thruster response, faults, noise, delay, a control
-// period of several steps), make no heap call (testing/allocation_counter.h counts them), nor 1500
-// steps through an eased junction (positions by quadrature, the LOS projection onto an easement)
-// with H_p, LOS and SMC, nor the steps across a reconfiguration after a thruster failure. Each
-// controller kind's Step alone is covered by the controller contract (tests/control).
+// period of several steps) and with the quaternion plant, make no heap call
+// (testing/allocation_counter.h counts them), nor 1500 steps through an eased junction (positions
+// by quadrature, the LOS projection onto an easement) with H_p, LOS and SMC, nor the steps across a
+// reconfiguration after a thruster failure. Each controller kind's Step alone is covered by the
+// controller contract (tests/control).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -155,6 +156,20 @@ TEST(NoAllocation, SimulatorStepAndRunWithThePlantsEffects) {
   sc.sensors.nu_sigma.setConstant(0.002);
   sc.sensors.delay = 2;
   sc.control_every = 3;
+  ExpectSimulatorAllocationFree(std::make_shared<const VehicleModel>(p), true, sc);
+}
+
+// The quaternion plant (simulation.attitude: quaternion), with the plant's effects and without.
+TEST(NoAllocation, SimulatorStepAndRunWithTheQuaternionPlant) {
+  HANDY_SKIP_WITHOUT_ALLOCATION_COUNTER();
+  SimulationConfig sc = testing::PaperStart(Vector3(0.0, 0.05, 2.0));
+  sc.attitude = PlantAttitude::kQuaternion;
+  ExpectSimulatorAllocationFree(testing::RsmModel(), false, sc);
+  VehicleParams p = testing::RsmParams();
+  p.thrusters = LimitedRsmThrusters(4.0);
+  for (Thruster& t : p.thrusters) t.time_constant = 0.05;
+  sc.plant = std::make_shared<const VehicleModel>(p);
+  sc.faults = {{0, 4.0, 0.5}};
   ExpectSimulatorAllocationFree(std::make_shared<const VehicleModel>(p), true, sc);
 }
 

@@ -16,6 +16,8 @@ using Matrix3 = Eigen::Matrix3d;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector12 = Eigen::Matrix<double, 12, 1>;
+using Vector4 = Eigen::Vector4d;
+using Vector13 = Eigen::Matrix<double, 13, 1>;
 
 /// Largest number of thrusters a vehicle may have.
 inline constexpr int kMaxThrusters = 16;

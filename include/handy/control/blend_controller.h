@@ -105,6 +105,7 @@ class BlendController final : public Controller {
 
   std::string_view name() const noexcept override { return "blend"; }
   Vector3 tracking_point() const noexcept override { return first_.tracking_point(); }
+  bool uses_euler_rates() const noexcept override { return true; }  // as HandyController
   void Reset() noexcept override;
   void Step(const ControlInput& in, double dt, ControlOutput* out) noexcept override;
 

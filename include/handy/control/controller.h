@@ -49,6 +49,9 @@ class Controller {
   /// reference: E for the paper's controller and the baselines; the body origin by default.
   /// The simulator logs the errors of this point unless told otherwise.
   virtual Vector3 tracking_point() const noexcept { return Vector3::Zero(); }
+  /// The control law uses J2 (paper eq. 2c) or its inverse, singular at pitch ±90 deg: with a
+  /// quaternion plant the simulator then still stops a run there (the controller's singularity).
+  virtual bool uses_euler_rates() const noexcept { return false; }
 };
 
 }  // namespace handy

@@ -76,6 +76,8 @@ class HandyController final : public Controller {
 
   std::string_view name() const noexcept override { return "handy"; }
   Vector3 tracking_point() const noexcept override { return guidance_.E(); }
+  /// Eqs. (14)-(15) and (21) use J(eta_E) and its inverse: J2 is singular at pitch ±90 deg.
+  bool uses_euler_rates() const noexcept override { return true; }
   void Reset() noexcept override {
     chi_.setZero();
     inner_.Reset();

@@ -116,6 +116,7 @@ class ReconfiguringController final : public Controller {
 
   std::string_view name() const noexcept override { return "handy"; }
   Vector3 tracking_point() const noexcept override { return nominal_.tracking_point(); }
+  bool uses_euler_rates() const noexcept override { return true; }  // Handy controllers
   /// Back to the controller as built (before any failure), its states zero.
   void Reset() noexcept override;
   /// At the first instant t >= a switch's planned time the switch happens; then the active

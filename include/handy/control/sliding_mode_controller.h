@@ -101,6 +101,8 @@ class SlidingModeController final : public Controller {
 
   std::string_view name() const noexcept override { return "smc"; }
   Vector3 tracking_point() const noexcept override { return params_.tracking_point; }
+  /// Its surfaces use J2 and its derivative (the attitude rates of E).
+  bool uses_euler_rates() const noexcept override { return true; }
   void Reset() noexcept override { integral_.setZero(); }
   void Step(const ControlInput& in, double dt, ControlOutput* out) noexcept override;
 

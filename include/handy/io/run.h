@@ -51,6 +51,9 @@ struct RunResult {
   /// The controller was not given the true state (noise or delay): the timeseries has the
   /// measured eta and nu columns.
   bool logs_measured = false;
+  /// The plant integrates a quaternion (simulation.attitude: quaternion): the timeseries has
+  /// q_w, q_x, q_y, q_z at the end.
+  bool logs_quaternion = false;
   /// The controller reconfigures after failures (controller.reconfiguration): the timeseries has
   /// the `reconfiguration` column, metrics.json the switches.
   bool logs_reconfiguration = false;
@@ -77,7 +80,8 @@ void WriteRunFolder(const RunResult& result, const std::filesystem::path& dir, b
 
 /// The exact timeseries.csv header of a run (no newline): the columns of every run, F_cmd_<name>
 /// after the F_<name> when logs_commands, the measured state x_meas..r_meas when logs_measured,
-/// and `reconfiguration` (the switches made so far) last when logs_reconfiguration.
+/// then the plant's quaternion q_w..q_z when logs_quaternion, and `reconfiguration` (the switches
+/// made so far) last when logs_reconfiguration.
 std::string TimeseriesHeader(const RunResult& result);
 /// The values of one row of the timeseries, in the header's order (saturated as 0 or 1).
 void TimeseriesRow(const RunResult& result, const Sample& sample, std::vector<double>* row);

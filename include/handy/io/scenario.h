@@ -18,6 +18,7 @@
 #include "handy/io/vehicle_file.h"
 #include "handy/io/yaml_reader.h"
 #include "handy/model/perturbation.h"
+#include "handy/sim/plant.h"
 #include "handy/trajectory/trajectory.h"
 
 namespace handy::io {
@@ -70,6 +71,8 @@ struct SimulationSettings {
   std::optional<Vector3> tracking_point;
   /// The controller runs every control_every plant steps, its output held in between.
   int control_every = 1;
+  /// The plant's attitude: Euler angles (eq. 2) or a unit quaternion (docs/plant.md).
+  PlantAttitude attitude = PlantAttitude::kEuler;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("dt", &dt, Positive("s"));
@@ -77,7 +80,10 @@ struct SimulationSettings {
     a->Visit("metrics_from", &metrics_from, NonNegative("s"));
     a->Visit("tracking_point", &tracking_point, Finite("m").OrWord("auto"));
     a->Visit("control_every", &control_every, AtLeast(1));
+    a->Visit("attitude", &attitude, kAttitudeNames);
   }
+  static constexpr std::array<Choice<PlantAttitude>, 2> kAttitudeNames = {
+      {{PlantAttitude::kEuler, "euler"}, {PlantAttitude::kQuaternion, "quaternion"}}};
 };
 
 /// The spec of `vehicle:`: a vehicle file's path (relative to the scenario) or a vehicle map.

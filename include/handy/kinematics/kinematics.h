@@ -7,6 +7,7 @@
 // skew(a) b = a x b. The paper's S(lambda) of eq. (5) is -skew(lambda), so S(E) nu2 = nu2 x E.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "handy/common/types.h"
@@ -76,6 +77,43 @@ inline Matrix3 RotationBodyToNed(const EulerTrig& c) noexcept {
       -c.cpsi * c.sphi + c.sth * c.spsi * c.cphi,  //
       -c.sth, c.cth * c.sphi, c.cth * c.cphi;
   return R;
+}
+
+// Unit quaternions q = [eta, eps1, eps2, eps3] (scalar first, Fossen 2021 section 2.2.2): the
+// attitude without the Euler angles' singularity, for the quaternion plant (sim/plant.h).
+
+/// R(q) = I3 + 2 eta S(eps) + 2 S(eps)^2, body to NED (Fossen 2021 section 2.2.2), for a unit q.
+inline Matrix3 RotationFromQuaternion(const Vector4& q) noexcept {
+  const Matrix3 S = Skew(q.tail<3>());
+  return Matrix3::Identity() + 2.0 * q(0) * S + 2.0 * S * S;
+}
+
+/// q_dot = T_q(q) omega, T_q = 1/2 [-eps^T; eta I3 + S(eps)] (Fossen 2021 section 2.2.2), omega
+/// the body angular velocity [p, q, r].
+inline Vector4 QuaternionRate(const Vector4& q, const Vector3& w) noexcept {
+  const Vector3 eps = q.tail<3>();
+  Vector4 d;
+  d(0) = -0.5 * eps.dot(w);
+  d.tail<3>() = 0.5 * (q(0) * w + eps.cross(w));
+  return d;
+}
+
+/// The unit quaternion of the ZYX Euler angles [phi, theta, psi]: q = q_z(psi) q_y(theta)
+/// q_x(phi), the rotation of J1 (paper eq. 2b), with eta >= 0.
+inline Vector4 QuaternionFromEuler(const Vector3& eta2) noexcept {
+  const double cr = std::cos(0.5 * eta2.x()), sr = std::sin(0.5 * eta2.x());
+  const double cp = std::cos(0.5 * eta2.y()), sp = std::sin(0.5 * eta2.y());
+  const double cy = std::cos(0.5 * eta2.z()), sy = std::sin(0.5 * eta2.z());
+  Vector4 q(cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy);
+  return q(0) < 0.0 ? Vector4(-q) : q;
+}
+
+/// The ZYX Euler angles of a rotation matrix (Fossen 2021 section 2.2.1): phi = atan2(R32, R33),
+/// theta = -asin(R31), psi = atan2(R21, R11); phi and psi in (-pi, pi], theta in [-pi/2, pi/2].
+inline Vector3 EulerFromRotation(const Matrix3& R) noexcept {
+  const double r31 = std::clamp(R(2, 0), -1.0, 1.0);  // rounding may leave |R31| at 1 + 1e-16
+  return Vector3(std::atan2(R(2, 1), R(2, 2)), -std::asin(r31), std::atan2(R(1, 0), R(0, 0)));
 }
 
 /// J2, Euler-angle rates from body rates, eta2_dot = J2 nu2 (paper eq. 2c). Singular at

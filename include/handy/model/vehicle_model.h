@@ -112,12 +112,25 @@ class VehicleModel {
   Vector6 Restoring(const Vector6& eta) const noexcept {
     return Restoring(EulerTrig(eta.tail<3>()));
   }
+  /// The same from the rotation R (body to NED) itself: with k = Rᵀ e_z, the body-frame down
+  /// direction, g = -[(W - B) k; (W r_G - B r_B) x k] (Fossen 2021, eq. 4.6 before it is written
+  /// out in Euler angles); for the quaternion plant, which has no Euler angles to give.
+  Vector6 RestoringFromRotation(const Matrix3& R) const noexcept {
+    const Vector3 k = R.row(2).transpose();
+    Vector6 g;
+    g.head<3>() = -net_weight_ * k;
+    g.tail<3>() = -restoring_moment_.cross(k);
+    return g;
+  }
 
   /// nu_dot from paper eq. (7) with the current v_c (NED, constant, irrotational):
   /// M_RB nu_dot + C_RB(nu) nu + M_A nu_r_dot + C_A(nu_r) nu_r + D(nu_r) nu_r + g = tau,
   /// nu_r = nu - [J1ᵀ v_c; 0], nu_r_dot = nu_dot + [w x v_c_body; 0].
   Vector6 Acceleration(const Vector6& eta, const Vector6& nu, const Vector6& tau,
                        const Vector3& current_ned) const noexcept;
+  /// The same with the attitude given by R (body to NED): the quaternion plant's.
+  Vector6 AccelerationFromRotation(const Matrix3& R, const Vector6& nu, const Vector6& tau,
+                                   const Vector3& current_ned) const noexcept;
 
   /// State derivative x_dot = [J(eta) nu; nu_dot] for x = [eta; nu].
   Vector12 StateDerivative(const Vector12& x, const Vector6& tau,

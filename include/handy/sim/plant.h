@@ -3,7 +3,10 @@
 // (actuation/thruster_dynamics.h) and their failures, known to the plant only. Over a step the
 // commands are held (zero-order hold); the forces follow their closed-form response, evaluated at
 // the RK4 stages' instants, and the state advances by RK4 on paper eq. (7) with the wrench
-// tau = B F of the plant's thrusters (eq. 9). Step is noexcept and allocation-free.
+// tau = B F of the plant's thrusters (eq. 9). The attitude is integrated as Euler angles (eq. 2,
+// singular at pitch ±90 deg) or, with PlantAttitude::kQuaternion, as a unit quaternion (no
+// singularity; the Euler angles are derived from it after each step, roll and yaw continuous).
+// Step is noexcept and allocation-free.
 #pragma once
 
 #include <vector>
@@ -21,6 +24,9 @@ struct ThrusterFault {
   double force = 0.0;  ///< [N]
 };
 
+/// How the plant integrates its attitude.
+enum class PlantAttitude { kEuler, kQuaternion };
+
 class Plant {
  public:
   /// `own_model`: the plant's vehicle is not the controller's, so its wrench is always B F of
@@ -30,7 +36,7 @@ class Plant {
   /// fault with a thruster index out of range (faults[i].thruster), a time not finite or < 0
   /// (faults[i].at), a force not finite (faults[i].force).
   Plant(const VehicleModel& model, std::vector<ThrusterFault> faults, double h,
-        bool own_model = true);
+        bool own_model = true, PlantAttitude attitude = PlantAttitude::kEuler);
 
   const VehicleModel& model() const noexcept { return model_; }
   const std::vector<ThrusterFault>& faults() const noexcept { return faults_; }
@@ -41,7 +47,13 @@ class Plant {
   /// x = [eta0; nu0]; the thrusters start at their first command's target (the run starts in
   /// motion, its thrusters running).
   void Reset(const Vector6& eta0, const Vector6& nu0) noexcept;
+  /// [eta; nu], the Euler angles the quaternion plant's attitude is seen through included.
   const Vector12& state() const noexcept { return x_; }
+  PlantAttitude attitude() const noexcept { return attitude_; }
+  /// The quaternion plant's attitude [eta, eps1, eps2, eps3] (unit); the Euler plant's, derived.
+  Vector4 quaternion() const noexcept {
+    return attitude_ == PlantAttitude::kQuaternion ? q_ : QuaternionFromEuler(x_.segment<3>(3));
+  }
 
   /// Advances the state over [t, t + h] with the commands u held (tau_u: the controller's
   /// wrench B u, used as said above). `c` is the trig of the state's Euler angles. Writes the
@@ -50,6 +62,8 @@ class Plant {
             const Vector3& current_ned, ThrustVector* F_t) noexcept {
     if (forces_differ_ || own_model_) return StepForces(c, u, t, current_ned, F_t);
     *F_t = u;  // the controller's wrench, held over the step, as the plant always did
+    if (attitude_ == PlantAttitude::kQuaternion)
+      return StepQuaternion(tau_u, tau_u, tau_u, current_ned);
     x_ = PlantRk4Step(model_, x_, c, tau_u, current_ned, h_);
   }
 
@@ -68,6 +82,9 @@ class Plant {
   /// Step with the wrench of the plant's own thrusters.
   void StepForces(const EulerTrig& c, const ThrustVector& u, double t, const Vector3& current_ned,
                   ThrustVector* F_t) noexcept;
+  /// The quaternion plant's RK4 step (PlantRk4StepQuaternion), then x_'s Euler angles from q_.
+  void StepQuaternion(const Vector6& tau_start, const Vector6& tau_mid, const Vector6& tau_end,
+                      const Vector3& current_ned) noexcept;
   /// Overrides the forces of the thrusters failed at time t.
   void ApplyFaults(double t, ThrustVector* F) const noexcept;
 
@@ -77,9 +94,11 @@ class Plant {
   ThrusterDynamics dynamics_;
   bool forces_differ_ = false;
   bool own_model_ = true;
+  PlantAttitude attitude_ = PlantAttitude::kEuler;
   bool started_ = false;  // the thrusters' forces F_ hold a state
   Vector12 x_ = Vector12::Zero();
-  ThrustVector F_;  // the forces at the start of the next step
+  Vector4 q_ = Vector4(1.0, 0.0, 0.0, 0.0);  // the quaternion plant's attitude
+  ThrustVector F_;                           // the forces at the start of the next step
 };
 
 }  // namespace handy

@@ -26,4 +26,13 @@ Vector12 PlantRk4Step(const VehicleModel& model, const Vector12& x, const EulerT
                       const Vector6& tau_start, const Vector6& tau_mid, const Vector6& tau_end,
                       const Vector3& current_ned, double h) noexcept;
 
+/// The quaternion plant's step: x = [p (3, NED); q (4, unit, [eta, eps1, eps2, eps3]); nu (6)]
+/// by the classic RK4 on p_dot = R(q) v, q_dot = T_q(q) omega (Fossen 2021 section 2.2.2) and
+/// eq. (7) for nu, then q normalised. No Euler angles, so no singularity at theta = ±90 deg.
+/// The wrenches as in the step above.
+Vector13 PlantRk4StepQuaternion(const VehicleModel& model, const Vector13& x,
+                                const Vector6& tau_start, const Vector6& tau_mid,
+                                const Vector6& tau_end, const Vector3& current_ned,
+                                double h) noexcept;
+
 }  // namespace handy

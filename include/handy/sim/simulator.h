@@ -51,6 +51,10 @@ struct SimulationConfig {
   /// controller's (which then applies the controller's wrench B u while the thrusters exert their
   /// commands, as before the plant could differ).
   std::shared_ptr<const VehicleModel> plant;
+  /// How the plant integrates its attitude: Euler angles (stops at |pitch| > max_pitch, J2's
+  /// singularity), or a unit quaternion (stops there only when the controller itself uses J2,
+  /// Controller::uses_euler_rates()).
+  PlantAttitude attitude = PlantAttitude::kEuler;
 };
 
 /// kInterrupted: Run's stop flag was set (SIGINT/SIGTERM, handy/io/interrupt.h), the run stopped
@@ -75,6 +79,8 @@ struct Sample {
   ThrustVector force;     ///< [N] the forces the plant's thrusters exert at t
   /// What the controller was given, held with its output (sensing on; zero otherwise).
   Vector6 eta_measured = Vector6::Zero(), nu_measured = Vector6::Zero();
+  /// The quaternion plant's attitude at t [eta, eps1, eps2, eps3] (zero with the Euler plant).
+  Vector4 quaternion = Vector4::Zero();
 };
 
 /// True when every number of the sample is finite (a failed run's log ends at its last such
@@ -134,6 +140,9 @@ class Simulator {
   Plant plant_;
   Sensors sensors_;
   bool sensing_ = false;
+  bool quaternion_ = false;  // the quaternion plant: Sample::quaternion is filled
+  bool check_pitch_ =
+      true;  // stop at |pitch| > max_pitch (the Euler plant, or J2 in the controller)
   double duration_ = 0.0;
   long num_steps_ = 0;
   long k_ = 0;
