@@ -119,11 +119,29 @@ add_executable(handy_cli ${HANDY_APP_SOURCES})
 set_target_properties(handy_cli PROPERTIES OUTPUT_NAME handy)
 target_link_libraries(handy_cli PRIVATE handy::core CLI11::CLI11 fmt::fmt yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(handy_cli PRIVATE ${HANDY_WARNINGS})
+target_include_directories(handy_cli PRIVATE ${PROJECT_SOURCE_DIR})  # app/mpi/ includes "app/..."
 # The installed handy finds its data (vehicles/, scenarios/, studies/, scripts/) at this path
 # relative to its own folder: ../share/handy in the default layout (app/command.cc, DataFolders).
 file(RELATIVE_PATH HANDY_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_DATADIR}/handy)
 target_compile_definitions(handy_cli PRIVATE HANDY_DATA_FROM_BIN="${HANDY_DATA_FROM_BIN}")
+# MPI (Debian: libopenmpi-dev, openmpi-bin; scripts/setup.sh installs them), optional: with it
+# `mpirun -n N handy sweep` hands the runs out over the ranks (app/mpi/sweep_mpi.cc); without it
+# the CLI builds and a handy started by mpirun as several processes refuses to run.
+option(HANDY_MPI "Build the MPI runner of handy sweep when MPI is found" ON)
+if(HANDY_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(MPI_CXX_FOUND)
+  message(STATUS "handy: MPI ${MPI_CXX_VERSION} found: mpirun -n N handy sweep on")
+  target_sources(handy_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/mpi/sweep_mpi.cc)
+  target_link_libraries(handy_cli PRIVATE MPI::MPI_CXX)
+  set(HANDY_HAVE_MPI ON)
+else()
+  message(STATUS "handy: MPI not found (Debian: libopenmpi-dev): handy sweep without mpirun")
+  target_sources(handy_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/mpi/sweep_no_mpi.cc)
+  set(HANDY_HAVE_MPI OFF)
+endif()
 
 # The page of `handy view` (needs Node.js; optional).
 add_subdirectory(viewer)

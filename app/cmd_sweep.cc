@@ -10,14 +10,17 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "command.h"
+#include "handy/common/error.h"
 #include "handy/io/interrupt.h"
 #include "handy/io/output_folder.h"
 #include "handy/io/sweep.h"
 #include "handy/io/sweep_report.h"
+#include "sweep_mpi.h"
 #include "sweep_progress.h"
 
 namespace handy::cli {
@@ -33,6 +36,7 @@ struct SweepCommandOptions {
   std::vector<std::string> overrides;
   bool force = false;
   int jobs = 2;
+  CLI::Option* jobs_option = nullptr;  ///< given or not (the default is 1 per rank under MPI)
   bool no_plots = false;
   bool quiet = false;
 };
@@ -75,7 +79,40 @@ void PrintSummary(const io::Sweep& sweep, const std::vector<io::SweepRun>& runs,
   }
 }
 
-int RunSweepCommand(const SweepCommandOptions& o) {
+/// Threads per process: --jobs, or its default: 2, or 1 per rank under mpirun.
+int Jobs(const SweepCommandOptions& o, const MpiWorld& world) {
+  const bool given = o.jobs_option && o.jobs_option->count() > 0;
+  return given ? o.jobs : world.size > 1 ? 1 : 2;
+}
+
+/// A rank other than 0 under mpirun: reads the sweep (rank 0 checks it), waits for rank 0 to
+/// say it goes ahead, then runs what rank 0 hands out. Prints nothing: rank 0 does.
+int RunSweepWorker(const SweepCommandOptions& o, MpiSession& mpi) {
+  io::InstallStopHandlers();  // mpirun passes SIGINT / SIGTERM on to every rank
+  std::optional<io::Sweep> sweep;
+  std::vector<io::SweepRun> runs;
+  std::string problem;
+  try {
+    sweep = io::LoadSweep(o.sweep, o.overrides);
+    runs = io::ExpandSweep(*sweep);
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  const int code = mpi.AwaitAnnouncement();
+  if (code == kMpiNothingToRun) return kExitOk;
+  if (code != 0) return code;  // rank 0 said why
+  if (!problem.empty()) {
+    PrintError(fmt::format("MPI rank {}: {}", mpi.world().rank, problem));
+    mpi.Abort(kExitFailure);
+  }
+  io::SweepOptions options;
+  options.jobs = Jobs(o, mpi.world());
+  options.stop = io::StopFlag();
+  mpi.Work(*sweep, runs, options);
+  return kExitOk;
+}
+
+int RunSweepOnRankZero(const SweepCommandOptions& o, MpiSession& mpi) {
   if (o.jobs < 1) {
     PrintError("--jobs: expected an integer >= 1, got " + std::to_string(o.jobs));
     return kExitBadInput;
@@ -93,7 +130,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
                                                            shard.index, shard.count);
 
   io::SweepOptions options;
-  options.jobs = o.jobs;
+  options.jobs = Jobs(o, mpi.world());
   options.force = o.force;
   options.resume = !o.resume.empty();
   options.shard = shard;
@@ -105,6 +142,12 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   }
   io::InstallStopHandlers();  // SIGINT, SIGTERM: keep the finished runs, stop the others
   options.stop = io::StopFlag();
+  if (mpi.world().size > 1) {
+    // The runs go to every rank; rank 0 (this one) writes the rows as they come back.
+    options.executor = [&](const std::vector<size_t>& todo, const io::SweepRunEnded& ended) {
+      return mpi.Execute(sweep, runs, options, todo, ended);
+    };
+  }
   const io::SweepResult result = io::RunSweep(sweep, runs, out, options);
   if (result.already_complete) {
     std::printf("sweep %s: %s is complete (%zu runs); nothing to run\n", sweep.name.c_str(),
@@ -150,6 +193,33 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   return kExitOk;
 }
 
+int RunSweepCommand(const SweepCommandOptions& o) {
+  if (LaunchedProcesses() > 1 && !HaveMpi()) {
+    PrintError(fmt::format(
+        "started by mpirun as {} processes, but this handy was built without MPI (Debian: "
+        "libopenmpi-dev, which scripts/setup.sh installs): each would run the whole sweep; "
+        "rebuild, or run one process (threads: --jobs; job arrays: --shard)",
+        LaunchedProcesses()));
+    return kExitBadInput;
+  }
+  MpiSession mpi;  // MPI_Init only under mpirun with more than one process
+  if (mpi.world().rank > 0) return RunSweepWorker(o, mpi);
+  try {
+    const int code = RunSweepOnRankZero(o, mpi);
+    mpi.Announce(code == kExitOk ? kMpiNothingToRun : code);  // if the runs never started
+    return code;
+  } catch (const io::InputError&) {
+    mpi.Announce(kExitBadInput);
+    throw;
+  } catch (const ConfigError&) {
+    mpi.Announce(kExitBadInput);
+    throw;
+  } catch (...) {
+    mpi.Announce(kExitFailure);
+    throw;
+  }
+}
+
 }  // namespace
 
 void RegisterSweepCommand(CommandSet& commands) {
@@ -181,7 +251,9 @@ void RegisterSweepCommand(CommandSet& commands) {
       ->check(NonEmpty("a folder path"))
       ->excludes(force)
       ->excludes("--out");
-  cmd->add_option("--jobs,-j", o->jobs, "runs simulated at the same time (threads), default 2");
+  o->jobs_option = cmd->add_option(
+      "--jobs,-j", o->jobs,
+      "runs simulated at the same time (threads), default 2; under mpirun, per rank, default 1");
   cmd->add_flag("--no-plots", o->no_plots, "do not call scripts/plot_sweep.py");
   cmd->add_flag("--quiet,-q", o->quiet, "print no progress and no summary (paths and errors only)");
   cmd->footer(

@@ -4,6 +4,7 @@
 set -euo pipefail
 PACKAGES=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev
   libfmt-dev libboost-dev libnlopt-cxx-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev pybind11-dev python3-dev
+  libopenmpi-dev openmpi-bin
   python3-numpy python3-matplotlib python3-pytest python3-yaml clang-format zlib1g-dev
   dpkg-dev file)  # dpkg-dev, file: CPack's dpkg-shlibdeps (tests/package/deb_test.sh)
 missing=()

@@ -8,6 +8,10 @@ target_include_directories(handy_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PR
 target_link_libraries(handy_testing PUBLIC handy::core GTest::gtest yaml-cpp fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(handy_testing PUBLIC HANDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HANDY_CLI="$<TARGET_FILE:handy_cli>")
+# The MPI tests (tests/app/sweep_mpi_test.cc) run mpirun when the CLI has the MPI runner.
+if(HANDY_HAVE_MPI)
+  target_compile_definitions(handy_testing PUBLIC HANDY_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 # GoogleTest and Eigen dominate the compile time of every test: precompile them once and reuse
 # the header in every test executable (they all share the same flags).
 set(HANDY_TEST_PCH <gtest/gtest.h> <Eigen/Dense> <cmath> <memory> <string> <vector>)

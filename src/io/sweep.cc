@@ -514,6 +514,47 @@ void ValidateSweep(const Sweep& sweep, const std::vector<SweepRun>& runs, bool a
   }
 }
 
+SweepRunOutcome RunSweepRun(const Sweep& sweep, const SweepRun& run, const SweepOptions& options) {
+  SweepRunOutcome o;
+  try {
+    Scenario scenario = LoadScenario(sweep.base, run.overrides);
+    scenario.batch_run = run.index;  // its own noise seed
+    RunOptions run_options;
+    run_options.resolved_yaml = false;  // no run folder is written
+    run_options.stop = options.stop;
+    RunResult r = RunScenario(scenario, run_options);
+    o.metrics = r.metrics;
+    r.samples.clear();  // the timeseries is not kept: free it now
+    r.samples.shrink_to_fit();
+    o.simulated = true;
+    o.status = r.status;
+    o.message = r.message;
+    o.solution = r.solution;
+    o.wall_time_s = r.wall_time_s;
+    o.steps_per_second = r.steps_per_second;
+  } catch (const InputError& e) {
+    // The builder throws a design rule broken by E before anything is simulated.
+    o.forbidden = options.report_forbidden && IsForbiddenTrackingPoint(e);
+    o.message = o.forbidden ? e.message() : e.what();
+  } catch (const std::exception& e) {
+    o.message = e.what();
+  } catch (...) {
+    o.message = "unknown error";
+  }
+  return o;
+}
+
+SweepRunOutcome SweepRowOutcome(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                                const std::string& row, size_t* index) {
+  detail::SweepRows rows = detail::ParseSweepRows(sweep, runs, RunsCsvHeader(sweep) + row, "row");
+  for (size_t i = 0; i < rows.outcomes.size(); ++i) {
+    if (!rows.outcomes[i]) continue;
+    *index = i;
+    return std::move(*rows.outcomes[i]);
+  }
+  throw InputError("row", "", "expected a row of runs.csv, got " + QuotedText(row, 80));
+}
+
 SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
                      const fs::path& out_dir_in, const SweepOptions& options) {
   if (runs.size() != sweep.RunCount()) {
@@ -566,47 +607,18 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
   size_t done = 0;
   std::atomic<bool> write_failed{false};
 
-  // Each run loads and builds its own scenario, model, controller and simulator: runs share
-  // nothing mutable, and a run's outcome does not depend on which thread ran it.
-  result.jobs = static_cast<int>(detail::ForEachIndex(todo.size(), options.jobs, [&](size_t k) {
-    if ((options.stop && options.stop->load()) || write_failed.load()) return;  // start nothing
-    const size_t i = todo[k];
-    SweepRunOutcome& o = result.runs[i];
-    try {
-      Scenario scenario = LoadScenario(sweep.base, runs[i].overrides);
-      scenario.batch_run = runs[i].index;  // its own noise seed
-      RunOptions run_options;
-      run_options.resolved_yaml = false;  // no run folder is written
-      run_options.stop = options.stop;
-      RunResult r = RunScenario(scenario, run_options);
-      o.metrics = r.metrics;
-      r.samples.clear();  // the timeseries is not kept: free it now
-      r.samples.shrink_to_fit();
-      o.simulated = true;
-      o.status = r.status;
-      o.message = r.message;
-      o.solution = r.solution;
-      o.wall_time_s = r.wall_time_s;
-      o.steps_per_second = r.steps_per_second;
-    } catch (const InputError& e) {
-      // The builder throws a design rule broken by E before anything is simulated.
-      o.forbidden = options.report_forbidden && IsForbiddenTrackingPoint(e);
-      o.message = o.forbidden ? e.message() : e.what();
-    } catch (const std::exception& e) {
-      o.message = e.what();
-    } catch (...) {
-      o.message = "unknown error";
-    }
-    if (o.simulated && o.status == SimulationStatus::kInterrupted) return;  // not a row
-    // On disk before it counts as done: a kill from now on keeps it.
+  // A run that ended: on disk before it counts as done (a kill from now on keeps it).
+  std::mutex ended_mutex;
+  const SweepRunEnded ended_run = [&](size_t i, SweepRunOutcome&& o) {
     if (!folder->Append(RunsCsvRow(sweep, runs[i], o))) {
       write_failed = true;
-      return;
+      return false;
     }
-    ended[i] = 1;
     size_t rows = 0;
     {
-      std::lock_guard<std::mutex> lock(progress_mutex);
+      std::lock_guard<std::mutex> lock(ended_mutex);
+      result.runs[i] = std::move(o);
+      ended[i] = 1;
       rows = ++done;
       if (options.progress) {
         options.progress(
@@ -618,7 +630,18 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
     if (TestPauseSet(fmt::format("row-{}", rows).c_str())) {
       TestPause(fmt::format("row-{}", rows).c_str());  // tests kill it after its N-th row
     }
-  }));
+    return !(options.stop && options.stop->load());
+  };
+  if (options.executor) {
+    result.jobs = options.executor(todo, ended_run);
+  } else {
+    result.jobs = static_cast<int>(detail::ForEachIndex(todo.size(), options.jobs, [&](size_t k) {
+      if ((options.stop && options.stop->load()) || write_failed.load()) return;  // start nothing
+      SweepRunOutcome o = RunSweepRun(sweep, runs[todo[k]], options);
+      if (o.simulated && o.status == SimulationStatus::kInterrupted) return;  // not a row
+      ended_run(todo[k], std::move(o));
+    }));
+  }
   result.jobs = std::max(result.jobs, 1);
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -48,7 +48,8 @@ CliResult RunCliIn(const fs::path& cwd, const std::vector<std::string>& args) {
 }
 
 CliProcess::CliProcess(const fs::path& cwd, const std::vector<std::string>& args,
-                       const std::vector<std::pair<std::string, std::string>>& env) {
+                       const std::vector<std::pair<std::string, std::string>>& env,
+                       const std::string& program) {
   std::random_device rd;
   capture_ = fs::temp_directory_path() /
              ("handy-process-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
@@ -56,7 +57,7 @@ CliProcess::CliProcess(const fs::path& cwd, const std::vector<std::string>& args
   const std::string out_file = (capture_ / "stdout").string();
   const std::string err_file = (capture_ / "stderr").string();
   std::vector<std::string> copy = args;
-  std::string cli = HANDY_CLI;
+  std::string cli = program.empty() ? std::string(HANDY_CLI) : program;
   std::vector<char*> argv{cli.data()};
   for (std::string& a : copy) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -25,9 +25,11 @@ CliResult RunCliIn(const std::filesystem::path& cwd, const std::vector<std::stri
 /// (send it a signal, race a second writer against it). Its stdout and stderr go to files.
 class CliProcess {
  public:
-  /// Starts `handy ARGS...` in `cwd` with the extra environment variables `env` (NAME, VALUE).
+  /// Starts `handy ARGS...` in `cwd` with the extra environment variables `env` (NAME, VALUE);
+  /// with `program`, `PROGRAM ARGS...` instead (mpirun in tests/app/sweep_mpi_test.cc).
   CliProcess(const std::filesystem::path& cwd, const std::vector<std::string>& args,
-             const std::vector<std::pair<std::string, std::string>>& env = {});
+             const std::vector<std::pair<std::string, std::string>>& env = {},
+             const std::string& program = "");
   /// Kills (SIGKILL) and reaps the process if Wait() was not called.
   ~CliProcess();
   CliProcess(const CliProcess&) = delete;

@@ -162,6 +162,11 @@ struct SweepShard {
 /// was expected and the text found ("3/2", "0/0", "x").
 SweepShard ParseSweepShard(const std::string& text);
 
+struct SweepRunOutcome;
+/// What RunSweep's runner calls as each run ends (its index, its outcome): false when no more
+/// runs should start (a stop, a failed write).
+using SweepRunEnded = std::function<bool(size_t index, SweepRunOutcome&& outcome)>;
+
 struct SweepOptions {
   int jobs = 2;        ///< runs simulated at the same time (threads), >= 1
   bool force = false;  ///< replace an existing non-empty output folder
@@ -184,6 +189,11 @@ struct SweepOptions {
   /// of the whole sweep and a summary.md naming the shard, no statistics: `handy merge` joins
   /// the shards (handy/io/sweep_merge.h).
   SweepShard shard;
+  /// Runs the runs elsewhere instead of `jobs` threads of this process (the MPI ranks of
+  /// app/mpi/sweep_mpi.cc): called once with the indices to run (increasing); it calls `ended`
+  /// once for each run that ended, finished or failed (never for one a stop interrupted), from
+  /// any thread, and returns the number of threads that ran them. Empty: this process.
+  std::function<int(const std::vector<size_t>& todo, const SweepRunEnded& ended)> executor;
 };
 
 /// What became of one run (no samples: they are freed once the metrics are computed).
@@ -228,6 +238,16 @@ struct SweepResult {
 /// SweepOptions::resume, completes out_dir instead.
 SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
                      const std::filesystem::path& out_dir, const SweepOptions& options);
+
+/// Runs one run as RunSweep does: its own scenario, model, controller and simulator (runs
+/// share nothing mutable, so the outcome does not depend on the thread or process); a failure
+/// is an outcome, never an exception. Status kInterrupted when options.stop stopped it.
+SweepRunOutcome RunSweepRun(const Sweep& sweep, const SweepRun& run, const SweepOptions& options);
+
+/// The outcome a row of runs.csv says (RunsCsvRow of a run of this sweep, with its newline),
+/// exact, and its run index; InputError when the text is no row of this sweep.
+SweepRunOutcome SweepRowOutcome(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                                const std::string& row, size_t* index);
 
 /// The sweep file as resolved: every key explicit, base as an absolute path, numbers in full
 /// precision; the command line's overrides as comments. LoadSweep of it gives the same runs.
