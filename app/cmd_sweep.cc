@@ -136,8 +136,8 @@ int RunSweepOnRankZero(const SweepCommandOptions& o, MpiSession& mpi) {
   options.shard = shard;
   SweepProgress progress(sweep.name);
   if (!o.quiet) {
-    options.progress = [&progress](size_t done, size_t total, double elapsed) {
-      progress.Update(done, total, elapsed);
+    options.progress = [&progress](size_t done, size_t total, size_t failed, double elapsed) {
+      progress.Update(done, total, failed, elapsed);
     };
   }
   io::InstallStopHandlers();  // SIGINT, SIGTERM: keep the finished runs, stop the others

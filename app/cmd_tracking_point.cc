@@ -69,8 +69,8 @@ int RunTrackingPointCommand(const TrackingPointCommandOptions& o) {
   options.report_forbidden = true;  // forbidden E: a row with status forbidden, not simulated
   SweepProgress progress(sweep.name);
   if (!o.quiet) {
-    options.progress = [&progress](size_t done, size_t total, double elapsed) {
-      progress.Update(done, total, elapsed);
+    options.progress = [&progress](size_t done, size_t total, size_t failed, double elapsed) {
+      progress.Update(done, total, failed, elapsed);
     };
   }
   const io::SweepResult result = io::RunSweep(sweep, runs, out, options);

@@ -4,7 +4,8 @@ find_package(GTest REQUIRED)
 file(GLOB_RECURSE HANDY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 file(GLOB_RECURSE HANDY_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testing/*.cc)
 add_library(handy_testing STATIC ${HANDY_TEST_SUPPORT} ${CMAKE_CURRENT_SOURCE_DIR}/testing/empty.cc)
-target_include_directories(handy_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(handy_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src
+  ${PROJECT_SOURCE_DIR})  # app/*.h for the tests of the CLI's helpers (tests/app/)
 target_link_libraries(handy_testing PUBLIC handy::core GTest::gtest yaml-cpp fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(handy_testing PUBLIC HANDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HANDY_CLI="$<TARGET_FILE:handy_cli>")

@@ -603,8 +603,7 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
   }
   const auto start = std::chrono::steady_clock::now();
   TestPause("sweep-start");  // tests/app/sweep_resume_test.cc kills the sweep here
-  std::mutex progress_mutex;
-  size_t done = 0;
+  size_t done = 0, failed = 0;
   std::atomic<bool> write_failed{false};
 
   // A run that ended: on disk before it counts as done (a kill from now on keeps it).
@@ -620,9 +619,10 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
       result.runs[i] = std::move(o);
       ended[i] = 1;
       rows = ++done;
+      failed += result.runs[i].finished() ? 0 : 1;
       if (options.progress) {
         options.progress(
-            done, todo.size(),
+            done, todo.size(), failed,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
     }

@@ -1409,7 +1409,7 @@ cases:
       sw.yaml:
         from: studies/sweep-hr-speed-current.yaml
         replace:
-          - ["samples: 10 ", "samples: 100000 "]
+          - ["samples: 10 ", "samples: 400000 "]
     exit: 2
     message: "cases/sw.yaml: monte_carlo.samples"
   - name: sweep_set_semicolon

@@ -395,8 +395,8 @@ INSTANTIATE_TEST_SUITE_P(
             "too many runs",
             ShortSweep(
                 "grid: {trajectory.speed: [0.1, 0.2, 0.3, 0.4]}\n"
-                "monte_carlo: {samples: 30000, uniform: {environment.current.speed: [0, 0.1]}}\n"),
-            "SWEEP: monte_carlo.samples: the sweep expands to more than 100000 runs"},
+                "monte_carlo: {samples: 250001, uniform: {environment.current.speed: [0, 0.1]}}\n"),
+            "SWEEP: monte_carlo.samples: the sweep expands to more than 1000000 runs"},
         BadSweep{"missing base", "name: x\nbase: nope.yaml\ngrid: {trajectory.speed: [0.2]}\n",
                  "SWEEP: base: no such scenario file: "},
         BadSweep{"name not a folder name",

@@ -30,8 +30,12 @@
 
 namespace handy::io {
 
-/// Largest number of runs a sweep may expand to (grid points times samples).
-inline constexpr size_t kMaxSweepRuns = 100000;
+/// Largest number of runs a sweep may expand to (grid points times samples): 10^6, the
+/// campaigns of 10^4 to 10^6 missions that MPI and shards are for. The limit is memory: every
+/// process of a sweep (each MPI rank, each shard) holds the expanded runs, about 1.6 KB a run
+/// with their outcomes (measured on the shipped sweep: 1,559 bytes a run at 10^5 runs), so
+/// 1.6 GB at the cap. (It was 100,000 while one machine ran every run.)
+inline constexpr size_t kMaxSweepRuns = 1000000;
 
 /// One `grid:` key and its values.
 struct SweepGridAxis {
@@ -173,9 +177,11 @@ struct SweepOptions {
   /// A run whose E breaks a design rule (IsForbiddenTrackingPoint) is a row with status
   /// forbidden, not simulated (the tracking-point study); otherwise it is a failed row.
   bool report_forbidden = false;
-  /// Called after each run (from any thread, serialised) with the runs done, the total and
-  /// the time since the start [s]; may be empty.
-  std::function<void(size_t done, size_t total, double elapsed_s)> progress;
+  /// Called after each run (from any thread, serialised) with the runs done, the total, the
+  /// failed ones among those done (not finished: failed or forbidden) and the time since the
+  /// start [s], counting the runs of this call only (not those a resume read back); may be
+  /// empty.
+  std::function<void(size_t done, size_t total, size_t failed, double elapsed_s)> progress;
   /// When set (a signal, handy/io/interrupt.h), no new run starts and the running ones stop at
   /// their next step; RunSweep then keeps the finished runs (SweepResult::interrupted). May be
   /// null.
