@@ -155,8 +155,8 @@ TEST_P(BadInputs, ExitCodeMessageAndNothingWritten) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadInputs, ::testing::ValuesIn(LoadCases()),
-                         [](const ::testing::TestParamInfo<BadInputCase>& info) {
-                           return info.param.name;
+                         [](const ::testing::TestParamInfo<BadInputCase>& case_info) {
+                           return case_info.param.name;
                          });
 
 TEST(BadInputsCorpus, HoldsAtLeast150Cases) { EXPECT_GE(LoadCases().size(), 150u); }

@@ -806,7 +806,9 @@ TEST(SweepLevels, EachValueIsItsCentrePlusTheLevelTimesItsOwnDraw) {
       const double half = k < 7 ? levels[level] : 0.01 * levels[level];  // [1 - l, 1 + l]
       EXPECT_LE(std::abs(run.draws[k] - centre[k]), half) << run.index << " " << k;
     }
-    if (level == 0) EXPECT_EQ(run.draws, std::vector<double>(centre, centre + 10));
+    if (level == 0) {
+      EXPECT_EQ(run.draws, std::vector<double>(centre, centre + 10));
+    }
     for (const std::string& kv : run.overrides) EXPECT_NE(kv.rfind("level", 0), 0u) << kv;
     EXPECT_EQ(run.override_origins.back(), "monte_carlo.uniform.plant.perturb.cg_offset");
   }
