@@ -35,16 +35,7 @@ int RunMergeCommand(const MergeCommandOptions& o) {
                 shards.sweep.name.c_str(), shards.dirs.size(), shards.runs.size(), finished,
                 shards.runs.size() - finished - shards.result.Forbidden());
   }
-  std::printf("table: %s, %s and %s\n", (out / "runs.csv").c_str(), (out / "summary.md").c_str(),
-              (out / "summary.json").c_str());
-  if (!o.no_plots) {
-    if (!DrawFigures("plot_sweep.py", "HANDY_SWEEP_PLOT_SCRIPT", out.string(), "no figure",
-                     "; the tables are written, rerun it or use --no-plots")) {
-      return kExitFailure;
-    }
-    std::printf("figure: %s (PNG and PDF)\n", (out / "figures" / "sweep.png").c_str());
-  }
-  return kExitOk;
+  return PrintSweepOutputs(out, o.no_plots);
 }
 
 }  // namespace

@@ -181,16 +181,7 @@ int RunSweepOnRankZero(const SweepCommandOptions& o, MpiSession& mpi) {
     return kExitOk;
   }
   if (!o.quiet) PrintSummary(sweep, runs, result);
-  std::printf("table: %s, %s and %s\n", (out / "runs.csv").c_str(), (out / "summary.md").c_str(),
-              (out / "summary.json").c_str());
-  if (!o.no_plots) {
-    if (!DrawFigures("plot_sweep.py", "HANDY_SWEEP_PLOT_SCRIPT", out.string(), "no figure",
-                     "; the tables are written, rerun it or use --no-plots")) {
-      return kExitFailure;
-    }
-    std::printf("figure: %s (PNG and PDF)\n", (out / "figures" / "sweep.png").c_str());
-  }
-  return kExitOk;
+  return PrintSweepOutputs(out, o.no_plots);
 }
 
 int RunSweepCommand(const SweepCommandOptions& o) {

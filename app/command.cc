@@ -141,6 +141,19 @@ bool DrawFigures(const std::string& name, const char* env_var, const std::string
   return true;
 }
 
+int PrintSweepOutputs(const std::filesystem::path& out, bool no_plots) {
+  std::printf("table: %s, %s and %s\n", (out / "runs.csv").c_str(), (out / "summary.md").c_str(),
+              (out / "summary.json").c_str());
+  if (!no_plots) {
+    if (!DrawFigures("plot_sweep.py", "HANDY_SWEEP_PLOT_SCRIPT", out.string(), "no figure",
+                     "; the tables are written, rerun it or use --no-plots")) {
+      return kExitFailure;
+    }
+    std::printf("figure: %s (PNG and PDF)\n", (out / "figures" / "sweep.png").c_str());
+  }
+  return kExitOk;
+}
+
 Eigen::Vector3d ParsePointOption(const std::string& text) {
   std::string t = text;
   for (char& ch : t)

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <utility>
@@ -78,6 +79,10 @@ int RunPlotScript(const std::string& python, const std::string& script, const st
 /// status and path, then `failed`).
 bool DrawFigures(const std::string& name, const char* env_var, const std::string& out_dir,
                  const std::string& missing, const std::string& failed);
+
+/// The end of `handy sweep` and `handy merge`: prints where the tables of the sweep folder `out`
+/// are and, unless `no_plots`, draws its figure (scripts/plot_sweep.py). The exit code.
+int PrintSweepOutputs(const std::filesystem::path& out, bool no_plots);
 
 /// Refuses an empty value ("--out ''" would otherwise silently mean the default).
 inline CLI::Validator NonEmpty(const std::string& what) {

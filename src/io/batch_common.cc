@@ -14,14 +14,6 @@ namespace handy::io::detail {
 
 namespace fs = std::filesystem;
 
-std::optional<size_t> OverrideOf(const std::vector<std::string>& overrides,
-                                 const std::string& error_key) {
-  for (size_t k = overrides.size(); k-- > 0;) {  // the last one applied wins
-    if (KeyUnder(error_key, OverrideKey(overrides[k]))) return k;
-  }
-  return std::nullopt;
-}
-
 size_t ForEachIndex(size_t count, int jobs, const std::function<void(size_t)>& work) {
   if (count == 0) return 0;
   // Each worker takes the next index until none is left, so a slow run does not hold back

@@ -29,12 +29,6 @@ std::string OverrideKey(const std::string& kv);
 /// Whether `key` (from an error) is the override key or lies under it.
 bool KeyUnder(const std::string& key, const std::string& override_key);
 
-/// The index of the override an error at `error_key` is about: the last of `overrides`
-/// (KEY=VALUE, in the order they apply) whose key is `error_key` or a parent of it; empty
-/// when none is. Study and sweep both map a run's input error to the user's message with it.
-std::optional<size_t> OverrideOf(const std::vector<std::string>& overrides,
-                                 const std::string& error_key);
-
 /// The thread pool of study and sweep: calls work(i) once for every i in [0, count), in
 /// increasing order of start, on min(jobs, count) threads, the caller's among them. work
 /// must not throw. A thread the system refuses to start is not fatal: the threads running

@@ -35,8 +35,8 @@ namespace fs = std::filesystem;
 std::string DescribeRunError(const StudyRun& run, size_t i, const InputError& e) {
   // An override: say which one (the study's set, the run's set, or the command line).
   if (const auto k =
-          e.where() == "--set" ? detail::OverrideOf(run.overrides, e.key()) : std::nullopt) {
-    const std::string& origin = run.override_origins[*k];
+          e.where() == "--set" ? OverrideOf(run.overrides, e.key()) : std::nullopt) {
+    const std::string& origin = run.overrides[*k].origin;
     if (origin == "--set") {
       return fmt::format("--set {}: {} (in run {} '{}')", e.key(), e.message(), i, run.label);
     }
@@ -118,21 +118,10 @@ Study LoadStudy(const std::string& path, const std::vector<std::string>& cli_ove
     rr.Done();
 
     // The scenario is named after the study and the run, so that metrics.json says which.
-    run.overrides.push_back("name=" + FlowText(YAML::Node(study.name + "-" + run.label)));
-    run.override_origins.push_back("name");
-    for (const auto& kv : study_set) {
-      run.overrides.push_back(kv);
-      run.override_origins.push_back("set");
-    }
-    const std::string run_origin = rr.path() + ".set";
-    for (const auto& kv : run_set) {
-      run.overrides.push_back(kv);
-      run.override_origins.push_back(run_origin);
-    }
-    for (const auto& kv : cli_overrides) {
-      run.overrides.push_back(kv);
-      run.override_origins.push_back("--set");
-    }
+    run.overrides.push_back({"name=" + FlowText(YAML::Node(study.name + "-" + run.label)), "name"});
+    for (const auto& kv : study_set) run.overrides.push_back({kv, "set"});
+    for (const auto& kv : run_set) run.overrides.push_back({kv, rr.path() + ".set"});
+    for (const auto& kv : cli_overrides) run.overrides.push_back({kv, "--set"});
     study.runs.push_back(std::move(run));
   }
   r.Done();
@@ -145,7 +134,7 @@ std::vector<Scenario> ValidateStudy(const Study& study) {
   for (size_t i = 0; i < study.runs.size(); ++i) {
     const StudyRun& run = study.runs[i];
     try {
-      Scenario s = LoadScenario(run.scenario_file, run.overrides);
+      Scenario s = LoadScenario(run.scenario_file, OverrideTexts(run.overrides));
       BuildScenario(s);  // design rules, vehicle checks: everything short of running
       scenarios.push_back(std::move(s));
     } catch (const InputError& e) {
@@ -294,10 +283,8 @@ std::string ComparisonMarkdown(const Study& study, const StudyResult& result) {
   for (size_t i = 0; i < study.runs.size(); ++i) {
     const StudyRun& run = study.runs[i];
     std::string sets;
-    for (size_t k = 0; k < run.overrides.size(); ++k) {
-      if (run.override_origins[k] == "name") continue;
-      sets += (sets.empty() ? "" : ", ") + fmt::format("`{}`", run.overrides[k]);
-    }
+    for (const std::string& kv : ReproducingTexts(run.overrides))
+      sets += (sets.empty() ? "" : ", ") + fmt::format("`{}`", kv);
     md += fmt::format("- **{}**: `{}`{}{}; folder `{}`\n", run.label, run.scenario_file,
                       sets.empty() ? "" : " with ", sets,
                       result.runs[i].folder.empty() ? "(none)" : result.runs[i].folder + "/");
@@ -324,9 +311,7 @@ std::string ComparisonJson(const Study& study, const StudyResult& result) {
     r["message"] = o.message;
     r["note"] = o.note;
     r["scenario_file"] = run.scenario_file;
-    r["overrides"] = nlohmann::ordered_json::array();
-    for (size_t k = 0; k < run.overrides.size(); ++k)
-      if (run.override_origins[k] != "name") r["overrides"].push_back(run.overrides[k]);
+    r["overrides"] = ReproducingTexts(run.overrides);
     const bool sim = o.simulated;
     const Metrics& m = o.result.metrics;
     auto num = [&](double x) { return sim ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };

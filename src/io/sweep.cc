@@ -118,12 +118,12 @@ SweepRun AtBounds(const Sweep& sweep, const SweepRun& run, bool high) {
       mc.levels.empty() ? 1.0 : *std::max_element(mc.levels.begin(), mc.levels.end());
   SweepRun r = run;
   size_t u = 0;
-  for (size_t k = 0; k < r.overrides.size(); ++k) {
-    if (r.override_origins[k].rfind("monte_carlo.", 0) != 0) continue;
+  for (RunOverride& o : r.overrides) {
+    if (o.origin.rfind("monte_carlo.", 0) != 0) continue;
     const SweepUniform& p = mc.uniform[u];
     std::vector<double> x = high ? p.high : p.low;
     for (size_t j = 0; j < x.size(); ++j) x[j] = Leveled(mc, u, j, level, x[j]);
-    r.overrides[k] = p.key + "=" + DrawText(p, x.data());
+    o.text = p.key + "=" + DrawText(p, x.data());
     ++u;
   }
   return r;
@@ -135,9 +135,9 @@ SweepRun AtBounds(const Sweep& sweep, const SweepRun& run, bool high) {
 InputError SweepInputError(const Sweep& sweep, const SweepRun& run, const InputError& e,
                            const std::string& which) {
   if (const auto k =
-          e.where() == "--set" ? detail::OverrideOf(run.overrides, e.key()) : std::nullopt) {
-    const std::string okey = OverrideKey(run.overrides[*k]);
-    const std::string& origin = run.override_origins[*k];
+          e.where() == "--set" ? OverrideOf(run.overrides, e.key()) : std::nullopt) {
+    const std::string okey = OverrideKey(run.overrides[*k].text);
+    const std::string& origin = run.overrides[*k].origin;
     if (origin == "--set") {
       return InputError("--set", e.key(), fmt::format("{} ({})", e.message(), which));
     }
@@ -145,7 +145,7 @@ InputError SweepInputError(const Sweep& sweep, const SweepRun& run, const InputE
     const std::string detail = e.key() != okey ? e.key() + ": " : "";
     return InputError(
         sweep.file, key,
-        fmt::format("{}{} ({}: --set {})", detail, e.message(), which, run.overrides[*k]));
+        fmt::format("{}{} ({}: --set {})", detail, e.message(), which, run.overrides[*k].text));
   }
   return InputError(sweep.file, "base", fmt::format("{} ({})", e.what(), which));
 }
@@ -153,7 +153,7 @@ InputError SweepInputError(const Sweep& sweep, const SweepRun& run, const InputE
 void CheckRun(const Sweep& sweep, const SweepRun& run, const std::string& which,
               bool allow_forbidden = false) {
   try {
-    const Scenario s = LoadScenario(sweep.base, run.overrides);
+    const Scenario s = LoadScenario(sweep.base, OverrideTexts(run.overrides));
     BuildScenario(s);  // design rules, vehicle checks: everything short of running
   } catch (const InputError& e) {
     if (allow_forbidden && IsForbiddenTrackingPoint(e)) return;  // reported, not run
@@ -193,13 +193,6 @@ size_t Sweep::GridPoints() const {
 }
 
 size_t Sweep::SamplesPerPoint() const { return monte_carlo.samples == 0 ? 1 : monte_carlo.samples; }
-
-std::vector<std::string> SweepRun::ReproducingOverrides() const {
-  std::vector<std::string> out;
-  for (size_t k = 0; k < overrides.size(); ++k)
-    if (override_origins[k] != "name") out.push_back(overrides[k]);
-  return out;
-}
 
 size_t SweepResult::Finished() const {
   return static_cast<size_t>(std::count_if(runs.begin(), runs.end(),
@@ -473,8 +466,7 @@ std::vector<SweepRun> ExpandSweep(const Sweep& sweep) {
         run.draws[at] = Leveled(mc, u, j, run.level, run.draws[at]);
 
     auto add = [&run](std::string kv, std::string origin) {
-      run.overrides.push_back(std::move(kv));
-      run.override_origins.push_back(std::move(origin));
+      run.overrides.push_back({std::move(kv), std::move(origin)});
     };
     add("name=" + FlowText(YAML::Node(fmt::format("{}-{}", sweep.name, i))), "name");
     for (const std::string& kv : sweep.set) add(kv, "set");
@@ -517,7 +509,7 @@ void ValidateSweep(const Sweep& sweep, const std::vector<SweepRun>& runs, bool a
 SweepRunOutcome RunSweepRun(const Sweep& sweep, const SweepRun& run, const SweepOptions& options) {
   SweepRunOutcome o;
   try {
-    Scenario scenario = LoadScenario(sweep.base, run.overrides);
+    Scenario scenario = LoadScenario(sweep.base, OverrideTexts(run.overrides));
     scenario.batch_run = run.index;  // its own noise seed
     RunOptions run_options;
     run_options.resolved_yaml = false;  // no run folder is written

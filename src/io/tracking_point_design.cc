@@ -332,7 +332,7 @@ std::vector<TrackingPointOptimum> OptimizeTrackingPoint(
     // y_E is not on the grid: the base scenario's (with the study's overrides).
     const SweepRun& first = runs[members[k].front()];
     const double y_E =
-        ConfiguredTrackingPoint(LoadScenario(sweep.base, first.overrides).controller).y();
+        ConfiguredTrackingPoint(LoadScenario(sweep.base, OverrideTexts(first.overrides)).controller).y();
     const auto E_of = [&](const SweepRun& run) {
       return Vector3(xs[run.grid_choice[static_cast<size_t>(ax)]], y_E,
                      zs[run.grid_choice[static_cast<size_t>(az)]]);
@@ -355,7 +355,7 @@ std::vector<TrackingPointOptimum> OptimizeTrackingPoint(
       }
     }
     // The overrides of the study for this solution; E is appended after them.
-    TrackingPointProblem problem{sweep.base, first.overrides, options.weights};
+    TrackingPointProblem problem{sweep.base, OverrideTexts(first.overrides), options.weights};
     if (progress) progress(fmt::format("{}: Table 1's E", name));
     opt.table1 = ScoreTrackingPoint(
         problem, Vector3(kTable1TrackingPoint.x(), y_E, kTable1TrackingPoint.z()));

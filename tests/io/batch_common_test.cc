@@ -56,17 +56,5 @@ TEST(ForEachIndex, WithOneJobTheIndicesRunInOrderOnTheCallersThread) {
   EXPECT_TRUE(same_thread);
 }
 
-TEST(OverrideOf, TheLastOverrideWhoseKeyCoversTheErrorsKey) {
-  const std::vector<std::string> o = {"name=x", "controller={kind: los}", "controller.K=[1, 2]",
-                                      "trajectory.speed=0.3", "controller.K=[3, 4]"};
-  EXPECT_EQ(OverrideOf(o, "controller.K"), 4u);          // the last one applied wins
-  EXPECT_EQ(OverrideOf(o, "controller.K[1]"), 4u);       // an element of it
-  EXPECT_EQ(OverrideOf(o, "controller.lookahead"), 1u);  // under the whole section's override
-  EXPECT_EQ(OverrideOf(o, "trajectory.speed"), 3u);
-  EXPECT_EQ(OverrideOf(o, "trajectory.speed_x"), std::nullopt);  // a longer key, not a child
-  EXPECT_EQ(OverrideOf(o, "simulation.dt"), std::nullopt);
-  EXPECT_EQ(OverrideOf({}, "controller.K"), std::nullopt);
-}
-
 }  // namespace
 }  // namespace handy::io::detail

@@ -32,10 +32,9 @@ struct Fixture {
       r.point = i / 3;
       r.sample = i % 3;
       r.grid_choice = {r.point};
-      r.overrides = {"name=s-" + std::to_string(i),
-                     "trajectory.speed=" + sweep.grid[0].values[r.point],
-                     "controller.note=a, \"b\""};
-      r.override_origins = {"name", "grid.trajectory.speed", "set"};
+      r.overrides = {{"name=s-" + std::to_string(i), "name"},
+                     {"trajectory.speed=" + sweep.grid[0].values[r.point], "grid.trajectory.speed"},
+                     {"controller.note=a, \"b\"", "set"}};
       runs.push_back(r);
       SweepRunOutcome o;
       o.simulated = i != 5;

@@ -138,18 +138,17 @@ TEST(SweepFile, GridIsTheCartesianProductWithTheLastKeyFastest) {
     EXPECT_EQ(runs[i].index, i);
     EXPECT_EQ(runs[i].point, i);
     EXPECT_EQ(runs[i].overrides,
-              (std::vector<std::string>{fmt::format("name=short-{}", i), "simulation.duration=2",
-                                        std::string("trajectory.speed=") + speeds[i],
-                                        std::string("controller.solution=") + solutions[i],
-                                        "simulation.dt=0.02"}))
+              (std::vector<RunOverride>{
+                  {fmt::format("name=short-{}", i), "name"},
+                  {"simulation.duration=2", "set"},
+                  {std::string("trajectory.speed=") + speeds[i], "grid.trajectory.speed"},
+                  {std::string("controller.solution=") + solutions[i], "grid.controller.solution"},
+                  {"simulation.dt=0.02", "--set"}}))
         << i;
-    EXPECT_EQ(runs[i].override_origins,
-              (std::vector<std::string>{"name", "set", "grid.trajectory.speed",
-                                        "grid.controller.solution", "--set"}));
     EXPECT_TRUE(runs[i].draws.empty());
   }
   // The overrides reach the scenario, the command line's last.
-  const Scenario s = LoadScenario(sweep.base, runs[3].overrides);
+  const Scenario s = LoadScenario(sweep.base, OverrideTexts(runs[3].overrides));
   EXPECT_EQ(s.name, "short-3");
   EXPECT_DOUBLE_EQ(std::get<SeabedScanParams>(s.trajectory).speed, 0.25);
   EXPECT_EQ(ControllerSolutionName(s.controller), "yaw");
@@ -171,8 +170,8 @@ TEST(SweepFile, SamplesRepeatEachGridPoint) {
     EXPECT_EQ(runs[i].grid_choice, (std::vector<size_t>{i / 6, (i / 3) % 2}));
     ASSERT_EQ(runs[i].draws.size(), 4u);
     // name, set, two grid keys, two Monte Carlo keys.
-    EXPECT_EQ(runs[i].override_origins[4], "monte_carlo.uniform.initial.E_offset");
-    EXPECT_EQ(runs[i].override_origins[5], "monte_carlo.uniform.environment.current.speed");
+    EXPECT_EQ(runs[i].overrides[4].origin, "monte_carlo.uniform.initial.E_offset");
+    EXPECT_EQ(runs[i].overrides[5].origin, "monte_carlo.uniform.environment.current.speed");
   }
 }
 
@@ -238,7 +237,7 @@ TEST(SweepDraws, SameSeedSameDrawsOtherSeedOtherDraws) {
     }
     EXPECT_EQ(a[i].draws[4], 0.2);  // low == high: that value
     // The override texts read back to the same doubles.
-    const Scenario s = LoadScenario(kBase, a[i].overrides);
+    const Scenario s = LoadScenario(kBase, OverrideTexts(a[i].overrides));
     for (int k = 0; k < 3; ++k) EXPECT_EQ(s.initial.E_offset(k), a[i].draws[k]) << i;
     EXPECT_EQ(s.environment.current.speed, a[i].draws[3]) << i;
   }
@@ -809,8 +808,8 @@ TEST(SweepLevels, EachValueIsItsCentrePlusTheLevelTimesItsOwnDraw) {
     if (level == 0) {
       EXPECT_EQ(run.draws, std::vector<double>(centre, centre + 10));
     }
-    for (const std::string& kv : run.overrides) EXPECT_NE(kv.rfind("level", 0), 0u) << kv;
-    EXPECT_EQ(run.override_origins.back(), "monte_carlo.uniform.plant.perturb.cg_offset");
+    for (const RunOverride& o : run.overrides) EXPECT_NE(o.text.rfind("level", 0), 0u) << o.text;
+    EXPECT_EQ(run.overrides.back().origin, "monte_carlo.uniform.plant.perturb.cg_offset");
   }
   // The same sample at another level is the same direction scaled, and H_p and H_r meet the
   // same plants.
@@ -823,7 +822,7 @@ TEST(SweepLevels, EachValueIsItsCentrePlusTheLevelTimesItsOwnDraw) {
   EXPECT_EQ(own_runs[13].draws[0], 1.0 + own_runs[13].level * x13[0]);
   EXPECT_NE(own_runs[13].draws, runs[13].draws);
   // A run's overrides read back to the drawn doubles, bit for bit.
-  const Scenario s = LoadScenario(sweep.base, runs[17].overrides);
+  const Scenario s = LoadScenario(sweep.base, OverrideTexts(runs[17].overrides));
   EXPECT_EQ(s.plant.perturb.mass, runs[17].draws[0]);
   for (int k = 0; k < 6; ++k) EXPECT_EQ(s.plant.perturb.added_mass(k), runs[17].draws[1 + k]);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(s.plant.perturb.r_G_offset(k), runs[17].draws[7 + k]);
@@ -853,7 +852,7 @@ TEST(SweepLevels, ErrorsChangeThePlantOnlyTheControllersModelStaysTheScenarios) 
   const BuiltScenario nominal = BuildScenario(LoadScenario(kBase));
   const VehicleParams& rsm = nominal.model->params();
   for (const size_t i : {size_t{4}, size_t{17}}) {  // H_p at level 0.1, H_r at level 0.5
-    const BuiltScenario b = BuildScenario(LoadScenario(sweep.base, runs[i].overrides));
+    const BuiltScenario b = BuildScenario(LoadScenario(sweep.base, OverrideTexts(runs[i].overrides)));
     // The controller's model is the scenario's vehicle, untouched.
     const VehicleParams& model = b.model->params();
     EXPECT_EQ(model.mass, rsm.mass) << i;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "handy/io/run.h"
+#include "handy/io/run_override.h"
 #include "handy/io/scenario.h"
 
 namespace handy::io {
@@ -25,11 +26,9 @@ namespace handy::io {
 struct StudyRun {
   std::string label;          ///< unique; the run's folder name under the output folder
   std::string scenario_file;  ///< the run's `scenario:` or the study's `base:` (resolved path)
-  /// KEY=VALUE overrides in the order they apply: the study's `set:`, the run's `set:`, then
-  /// the command line's --set (last wins). The first one sets the scenario name.
-  std::vector<std::string> overrides;
-  /// Where each override came from, parallel to `overrides`: "runs[i].set", "set" or "--set".
-  std::vector<std::string> override_origins;
+  /// The overrides in the order they apply: the scenario name ("name"), the study's `set:`
+  /// ("set"), the run's `set:` ("runs[i].set"), then the command line's ("--set"; last wins).
+  std::vector<RunOverride> overrides;
   bool expect_failure = false;  ///< `expect: failed`: the run is meant to stop early
   std::string note;             ///< `note:` shown under the table
 };

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "handy/io/run.h"
+#include "handy/io/run_override.h"
 
 namespace handy::io {
 
@@ -114,13 +115,11 @@ struct SweepRun {
   /// The Monte Carlo values applied, keys in file order, flattened: the draws x, or with
   /// levels centre + l x.
   std::vector<double> draws;
-  /// KEY=VALUE overrides in the order they apply (the first sets the scenario name).
-  std::vector<std::string> overrides;
-  /// Where each override came from, parallel to `overrides`: "name", "set", "grid.KEY",
-  /// "monte_carlo.uniform.KEY" or "--set".
-  std::vector<std::string> override_origins;
+  /// The overrides in the order they apply, each with its origin: "name" (first), "set",
+  /// "grid.KEY", "monte_carlo.uniform.KEY", "--set" (last).
+  std::vector<RunOverride> overrides;
   /// The overrides that reproduce the run after `handy run BASE` (all but the name).
-  std::vector<std::string> ReproducingOverrides() const;
+  std::vector<std::string> ReproducingOverrides() const { return ReproducingTexts(overrides); }
 };
 
 /// Reads a sweep file strictly (unknown keys, empty or duplicate grid values, low > high,
