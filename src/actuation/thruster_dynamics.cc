@@ -1,5 +1,7 @@
 #include "handy/actuation/thruster_dynamics.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -25,17 +27,17 @@ void ValidateThrusterResponse(const std::vector<Thruster>& thrusters) {
     if (!(t.time_constant >= 0.0) || !std::isfinite(t.time_constant)) {
       throw ConfigError(Key(k, t, "time_constant"),
                         "expected a finite time constant >= 0 [s] (0: instant), got " +
-                            std::to_string(t.time_constant));
+                            fmt::format("{}", t.time_constant));
     }
     if (!(t.rate_limit > 0.0)) {
       throw ConfigError(Key(k, t, "rate_limit"),
                         "expected a rate limit > 0 [N/s] (none: leave it out), got " +
-                            std::to_string(t.rate_limit));
+                            fmt::format("{}", t.rate_limit));
     }
     if (!(t.dead_band >= 0.0) || !std::isfinite(t.dead_band)) {
       throw ConfigError(
           Key(k, t, "dead_band"),
-          "expected a finite dead band >= 0 [N] (0: none), got " + std::to_string(t.dead_band));
+          "expected a finite dead band >= 0 [N] (0: none), got " + fmt::format("{}", t.dead_band));
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cctype>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -13,6 +14,30 @@
 namespace handy::io::detail {
 
 namespace fs = std::filesystem;
+
+YamlReader OpenBatchFile(const std::string& path) {
+  auto source = std::make_shared<YamlSource>();
+  source->file = path;
+  return YamlReader(LoadYamlFile(path), source);
+}
+
+std::string FolderNameAt(YamlReader& r, const std::string& key, const std::string& noun) {
+  const std::string name = r.String(key);
+  if (!IsFolderName(name)) {
+    throw r.Error(key, "expected a " + noun +
+                           " usable as a folder name (letters, digits, _ - . +; at most 64), got '" +
+                           name + "'");
+  }
+  return name;
+}
+
+std::string ScenarioFileAt(YamlReader& r, const std::string& key, const fs::path& dir) {
+  const fs::path given(r.String(key));
+  const std::string file =
+      (given.is_absolute() ? given.lexically_normal() : (dir / given).lexically_normal()).string();
+  if (!fs::is_regular_file(file)) throw r.Error(key, "no such scenario file: " + file);
+  return file;
+}
 
 size_t ForEachIndex(size_t count, int jobs, const std::function<void(size_t)>& work) {
   if (count == 0) return 0;

@@ -23,6 +23,16 @@ std::string FlowText(const YAML::Node& value);
 /// is not a map of dotted keys).
 std::vector<std::string> SetOverrides(YamlReader& reader, const std::string& key);
 
+/// The strict reader of a study or sweep file (its errors name the file).
+YamlReader OpenBatchFile(const std::string& path);
+
+/// The text at `key`, which must be a folder name (IsFolderName); the error calls it `noun`.
+std::string FolderNameAt(YamlReader& r, const std::string& key, const std::string& noun);
+
+/// The scenario file at `key`: relative to `dir` (the folder of the file being read) unless
+/// absolute, normalised; an error at `key` when no such file exists.
+std::string ScenarioFileAt(YamlReader& r, const std::string& key, const std::filesystem::path& dir);
+
 /// Key of a KEY=VALUE override.
 std::string OverrideKey(const std::string& kv);
 

@@ -63,48 +63,23 @@ std::string ControllerText(const StudyRunOutcome& o) {
 // ---------------------------------------------------------------------------------------------
 
 Study LoadStudy(const std::string& path, const std::vector<std::string>& cli_overrides) {
-  const YAML::Node root = LoadYamlFile(path);
-  auto source = std::make_shared<YamlSource>();
-  source->file = path;
-  YamlReader r(root, source);
+  YamlReader r = detail::OpenBatchFile(path);
   Study study;
   study.file = path;
-  study.name = r.String("name");
-  if (!IsFolderName(study.name)) {
-    throw r.Error("name",
-                  "expected a name usable as a folder name (letters, digits, _ - . +), "
-                  "got '" +
-                      study.name + "'");
-  }
+  study.name = detail::FolderNameAt(r, "name", "name");
   study.description = r.String("description", "");
   const fs::path dir = fs::path(path).parent_path();
-  auto resolve = [&](const std::string& file) {
-    return fs::path(file).is_absolute() ? fs::path(file) : (dir / file).lexically_normal();
-  };
-  std::string base;
-  if (r.Has("base")) {
-    base = resolve(r.String("base")).string();
-    if (!fs::is_regular_file(base)) throw r.Error("base", "no such scenario file: " + base);
-  }
+  const std::string base = r.Has("base") ? detail::ScenarioFileAt(r, "base", dir) : "";
   const std::vector<std::string> study_set = SetOverrides(r, "set");
   std::set<std::string> labels;
   for (YamlReader& rr : r.MapList("runs", 1, 256)) {
     StudyRun run;
-    run.label = rr.String("label");
-    if (!IsFolderName(run.label)) {
-      throw rr.Error("label",
-                     "expected a label usable as a folder name (letters, digits, "
-                     "_ - . +; at most 64), got '" +
-                         run.label + "'");
-    }
+    run.label = detail::FolderNameAt(rr, "label", "label");
     if (!labels.insert(run.label).second) {
       throw rr.Error("label", "duplicate label '" + run.label + "' (each run needs its own)");
     }
     if (rr.Has("scenario")) {
-      run.scenario_file = resolve(rr.String("scenario")).string();
-      if (!fs::is_regular_file(run.scenario_file)) {
-        throw rr.Error("scenario", "no such scenario file: " + run.scenario_file);
-      }
+      run.scenario_file = detail::ScenarioFileAt(rr, "scenario", dir);
     } else if (!base.empty()) {
       run.scenario_file = base;
     } else {

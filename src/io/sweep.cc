@@ -205,19 +205,10 @@ size_t SweepResult::Forbidden() const {
 }
 
 Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_overrides) {
-  const YAML::Node root = LoadYamlFile(path);
-  auto source = std::make_shared<YamlSource>();
-  source->file = path;
-  YamlReader r(root, source);
+  YamlReader r = detail::OpenBatchFile(path);
   Sweep sweep;
   sweep.file = path;
-  sweep.name = r.String("name");
-  if (!IsFolderName(sweep.name)) {
-    throw r.Error("name",
-                  "expected a name usable as a folder name (letters, digits, _ - . +; "
-                  "at most 64), got '" +
-                      sweep.name + "'");
-  }
+  sweep.name = detail::FolderNameAt(r, "name", "name");
   sweep.description = r.String("description", "");
   if (r.Has("success_max_error")) {
     const YAML::Node n = r.Get("success_max_error");
@@ -227,12 +218,7 @@ Sweep LoadSweep(const std::string& path, const std::vector<std::string>& cli_ove
     }
     sweep.success_max_error = x;
   }
-  const fs::path dir = fs::path(path).parent_path();
-  const std::string base = r.String("base");
-  sweep.base = fs::path(base).is_absolute() ? fs::path(base).lexically_normal().string()
-                                            : (dir / base).lexically_normal().string();
-  if (!fs::is_regular_file(sweep.base))
-    throw r.Error("base", "no such scenario file: " + sweep.base);
+  sweep.base = detail::ScenarioFileAt(r, "base", fs::path(path).parent_path());
   sweep.set = SetOverrides(r, "set");
   for (const std::string& kv : sweep.set) {
     if (kv.find(';') != std::string::npos) {

@@ -1,5 +1,7 @@
 #include "handy/model/perturbation.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <set>
 #include <string>
@@ -13,7 +15,7 @@ namespace {
 
 void CheckFactor(double f, const std::string& key) {
   if (!std::isfinite(f) || !(f > 0.0)) {
-    throw ConfigError(key, "expected a finite factor > 0, got " + std::to_string(f));
+    throw ConfigError(key, "expected a finite factor > 0, got " + fmt::format("{}", f));
   }
 }
 
@@ -22,7 +24,7 @@ void CheckFactors(const Vector& f, const std::string& key) {
   for (Eigen::Index i = 0; i < f.size(); ++i) {
     if (!std::isfinite(f(i)) || !(f(i) >= 0.0)) {
       throw ConfigError(key + "[" + std::to_string(i) + "]",
-                        "expected a finite factor >= 0, got " + std::to_string(f(i)));
+                        "expected a finite factor >= 0, got " + fmt::format("{}", f(i)));
     }
   }
 }
@@ -67,13 +69,13 @@ VehicleParams Perturb(const VehicleParams& params, const VehiclePerturbation& d)
     if (!(d.extra_linear_damping(i) <= 0.0)) {
       throw ConfigError("extra_linear_damping[" + std::to_string(i) + "]",
                         "coefficients are Fossen's X_u..N_r and must be <= 0 (dissipative); got " +
-                            std::to_string(d.extra_linear_damping(i)));
+                            fmt::format("{}", d.extra_linear_damping(i)));
     }
   }
   for (int i = 0; i < 6; ++i) {
     if (!std::isfinite(d.extra_added_mass(i))) {
       throw ConfigError("extra_added_mass." + std::string(kAddedMassCouplings[i]),
-                        "expected a finite number, got " + std::to_string(d.extra_added_mass(i)));
+                        "expected a finite number, got " + fmt::format("{}", d.extra_added_mass(i)));
     }
   }
 

@@ -1,5 +1,7 @@
 #include "handy/sim/plant.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
 
@@ -27,7 +29,7 @@ Plant::Plant(const VehicleModel& model, std::vector<ThrusterFault> faults, doubl
     }
     if (!(f.at >= 0.0) || !std::isfinite(f.at)) {
       throw ConfigError(key + ".at",
-                        "expected a finite time >= 0 [s], got " + std::to_string(f.at));
+                        "expected a finite time >= 0 [s], got " + fmt::format("{}", f.at));
     }
     if (!std::isfinite(f.force)) throw ConfigError(key + ".force", "expected a finite force [N]");
   }

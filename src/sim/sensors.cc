@@ -1,5 +1,7 @@
 #include "handy/sim/sensors.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
 
@@ -13,7 +15,7 @@ void CheckSigmas(const Vector6& sigma, const char* key) {
     if (!(sigma(i) >= 0.0) || !std::isfinite(sigma(i))) {
       throw ConfigError(
           std::string(key) + "[" + std::to_string(i) + "]",
-          "expected a finite standard deviation >= 0, got " + std::to_string(sigma(i)));
+          "expected a finite standard deviation >= 0, got " + fmt::format("{}", sigma(i)));
     }
   }
 }

@@ -166,5 +166,16 @@ TEST(ThrusterDynamics, BadValuesAreRefusedByKey) {
   }
 }
 
+// A value just outside its range is printed in full (fmt's shortest form): std::to_string
+// would print -1e-9 as -0.000000, which reads as a valid value.
+TEST(ThrusterDynamics, AValueJustOutOfRangeIsPrintedAsItIs) {
+  try {
+    ThrusterDynamics dyn({WithResponse(-1e-9)}, 0.01);
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("got -1e-09"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace handy

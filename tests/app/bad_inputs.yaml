@@ -1669,6 +1669,15 @@ cases:
     args: ["run", "scenarios/paper-hp.yaml", "--set", "sensors.noise.nu=.nan"]
     exit: 2
     message: "--set sensors.noise.nu"
+  # A value just outside its range is printed as the text given, not rounded to 0.000000.
+  - name: tiny_negative_time_constant_printed_as_given
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "vehicle.thrusters[0].time_constant=-1e-9"]
+    exit: 2
+    message: ["--set vehicle.thrusters[0].time_constant", "got -1e-9"]
+  - name: tiny_negative_noise_sigma_printed_as_given
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "sensors.noise.eta=[0, 0, -1e-9, 0, 0, 0]"]
+    exit: 2
+    message: ["--set sensors.noise.eta[2]", "got -1e-9"]
   - name: set_sensors_delay_neg
     args: ["run", "scenarios/paper-hp.yaml", "--set", "sensors.delay=-1"]
     exit: 2

@@ -173,5 +173,16 @@ TEST(Perturb, BadPerturbationsAreRefusedByKey) {
   EXPECT_EQ(key_of(d), "");
 }
 
+TEST(Perturb, AFactorJustBelowZeroIsPrintedAsItIs) {
+  VehiclePerturbation d;
+  d.mass = -1e-9;
+  try {
+    Perturb(RsmParams(), d);
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("got -1e-09"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace handy

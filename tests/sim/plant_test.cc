@@ -131,5 +131,15 @@ TEST(Plant, BadFaultsAreRefusedByKey) {
   expect_key({1, 1.0, std::numeric_limits<double>::infinity()}, "faults[1].force");
 }
 
+TEST(Plant, AFaultTimeJustBelowZeroIsPrintedAsItIs) {
+  const auto model = testing::RsmModel();
+  try {
+    Plant plant(*model, {{1, -1e-9, 0.0}}, 0.01);
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("got -1e-09"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace handy

@@ -121,5 +121,16 @@ TEST(Sensors, BadValuesAreRefusedByKey) {
   expect_key(c, "sensors.delay");
 }
 
+TEST(Sensors, ASigmaJustBelowZeroIsPrintedAsItIs) {
+  SensorConfig c;
+  c.eta_sigma(2) = -1e-9;
+  try {
+    Sensors s(c);
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("got -1e-09"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace handy
