@@ -24,9 +24,10 @@ YamlReader OpenBatchFile(const std::string& path) {
 std::string FolderNameAt(YamlReader& r, const std::string& key, const std::string& noun) {
   const std::string name = r.String(key);
   if (!IsFolderName(name)) {
-    throw r.Error(key, "expected a " + noun +
-                           " usable as a folder name (letters, digits, _ - . +; at most 64), got '" +
-                           name + "'");
+    throw r.Error(
+        key, "expected a " + noun +
+                 " usable as a folder name (letters, digits, _ - . +; at most 64), got '" + name +
+                 "'");
   }
   return name;
 }

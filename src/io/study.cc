@@ -34,8 +34,7 @@ namespace fs = std::filesystem;
 /// One line of the validation error for run i: where the user must look.
 std::string DescribeRunError(const StudyRun& run, size_t i, const InputError& e) {
   // An override: say which one (the study's set, the run's set, or the command line).
-  if (const auto k =
-          e.where() == "--set" ? OverrideOf(run.overrides, e.key()) : std::nullopt) {
+  if (const auto k = e.where() == "--set" ? OverrideOf(run.overrides, e.key()) : std::nullopt) {
     const std::string& origin = run.overrides[*k].origin;
     if (origin == "--set") {
       return fmt::format("--set {}: {} (in run {} '{}')", e.key(), e.message(), i, run.label);

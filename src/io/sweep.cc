@@ -134,8 +134,7 @@ SweepRun AtBounds(const Sweep& sweep, const SweepRun& run, bool high) {
 /// line's), else the base scenario.
 InputError SweepInputError(const Sweep& sweep, const SweepRun& run, const InputError& e,
                            const std::string& which) {
-  if (const auto k =
-          e.where() == "--set" ? OverrideOf(run.overrides, e.key()) : std::nullopt) {
+  if (const auto k = e.where() == "--set" ? OverrideOf(run.overrides, e.key()) : std::nullopt) {
     const std::string okey = OverrideKey(run.overrides[*k].text);
     const std::string& origin = run.overrides[*k].origin;
     if (origin == "--set") {

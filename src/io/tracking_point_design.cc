@@ -332,7 +332,8 @@ std::vector<TrackingPointOptimum> OptimizeTrackingPoint(
     // y_E is not on the grid: the base scenario's (with the study's overrides).
     const SweepRun& first = runs[members[k].front()];
     const double y_E =
-        ConfiguredTrackingPoint(LoadScenario(sweep.base, OverrideTexts(first.overrides)).controller).y();
+        ConfiguredTrackingPoint(LoadScenario(sweep.base, OverrideTexts(first.overrides)).controller)
+            .y();
     const auto E_of = [&](const SweepRun& run) {
       return Vector3(xs[run.grid_choice[static_cast<size_t>(ax)]], y_E,
                      zs[run.grid_choice[static_cast<size_t>(az)]]);

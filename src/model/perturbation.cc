@@ -74,8 +74,9 @@ VehicleParams Perturb(const VehicleParams& params, const VehiclePerturbation& d)
   }
   for (int i = 0; i < 6; ++i) {
     if (!std::isfinite(d.extra_added_mass(i))) {
-      throw ConfigError("extra_added_mass." + std::string(kAddedMassCouplings[i]),
-                        "expected a finite number, got " + fmt::format("{}", d.extra_added_mass(i)));
+      throw ConfigError(
+          "extra_added_mass." + std::string(kAddedMassCouplings[i]),
+          "expected a finite number, got " + fmt::format("{}", d.extra_added_mass(i)));
     }
   }
 

@@ -56,11 +56,12 @@ TEST(StudyFile, RunsAndOverridesInOrder) {
   ASSERT_EQ(s.runs.size(), 2u);
   EXPECT_EQ(s.name, "short");
   EXPECT_EQ(s.runs[0].scenario_file, kBase);
-  EXPECT_EQ(s.runs[0].overrides, (std::vector<RunOverride>{{"name=short-A", "name"},
-                                                           {"simulation.duration=3", "set"},
-                                                           {"controller.solution=yaw", "runs[0].set"},
-                                                           {"trajectory.speed=0.2", "runs[0].set"},
-                                                           {"simulation.dt=0.02", "--set"}}));
+  EXPECT_EQ(s.runs[0].overrides,
+            (std::vector<RunOverride>{{"name=short-A", "name"},
+                                      {"simulation.duration=3", "set"},
+                                      {"controller.solution=yaw", "runs[0].set"},
+                                      {"trajectory.speed=0.2", "runs[0].set"},
+                                      {"simulation.dt=0.02", "--set"}}));
   EXPECT_EQ(s.runs[1].scenario_file, kLine);
   EXPECT_TRUE(s.runs[1].expect_failure);
   EXPECT_EQ(s.runs[1].note, "hi");

@@ -44,10 +44,10 @@ struct Fixture {
       r.sample = i % 2;
       r.grid_choice = {r.point};
       r.draws = {0.1 + 0.2 * std::sqrt(static_cast<double>(i) / 7.0)};  // full 17 digits
-      r.overrides = {{"name=s-" + std::to_string(i), "name"},
-                     {"controller.solution=" + sweep.grid[0].values[r.point],
-                      "grid.controller.solution"},
-                     {"trajectory.speed=" + fmt::format("{}", r.draws[0]), "monte_carlo.uniform.x"}};
+      r.overrides = {
+          {"name=s-" + std::to_string(i), "name"},
+          {"controller.solution=" + sweep.grid[0].values[r.point], "grid.controller.solution"},
+          {"trajectory.speed=" + fmt::format("{}", r.draws[0]), "monte_carlo.uniform.x"}};
       runs.push_back(r);
       SweepRunOutcome o;
       o.simulated = i != 2;

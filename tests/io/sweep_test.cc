@@ -852,7 +852,8 @@ TEST(SweepLevels, ErrorsChangeThePlantOnlyTheControllersModelStaysTheScenarios) 
   const BuiltScenario nominal = BuildScenario(LoadScenario(kBase));
   const VehicleParams& rsm = nominal.model->params();
   for (const size_t i : {size_t{4}, size_t{17}}) {  // H_p at level 0.1, H_r at level 0.5
-    const BuiltScenario b = BuildScenario(LoadScenario(sweep.base, OverrideTexts(runs[i].overrides)));
+    const BuiltScenario b =
+        BuildScenario(LoadScenario(sweep.base, OverrideTexts(runs[i].overrides)));
     // The controller's model is the scenario's vehicle, untouched.
     const VehicleParams& model = b.model->params();
     EXPECT_EQ(model.mass, rsm.mass) << i;
