@@ -38,14 +38,8 @@ const std::string kMpiexec = HANDY_MPIEXEC;
 const std::string kMpiexec;
 #endif
 
-/// 16 runs of 2 s of different lengths of work: a grid of 4 points (the last fails
-/// numerically at once) times 4 draws of the current.
-const std::string kSweep = "name: short\nbase: " + kSource +
-                           "/scenarios/paper-hr.yaml\nset: {simulation.duration: 2}\n"
-                           "grid:\n  initial.attitude_deg: [[0, 0, 0], [0, 85, 0]]\n"
-                           "  initial.nu: [auto, [0, 0, 0, 0, 1, 0]]\n"
-                           "monte_carlo:\n  samples: 4\n  seed: 5\n"
-                           "  uniform: {environment.current.speed: [0.0, 0.05]}\n";
+/// 16 runs of 2 s of different lengths of work (testing::SmallSweepText, 4 draws).
+const std::string kSweep = testing::SmallSweepText(5, 4);
 
 /// Running as root is allowed the way OpenMPI's mpirun asks for it.
 const std::vector<std::pair<std::string, std::string>> kRoot = {

@@ -33,18 +33,8 @@ using testing::SweepOutputsDiffer;
 using testing::TempDir;
 using testing::WriteFile;
 
-const std::string kSource = HANDY_SOURCE_DIR;
-
-/// 8 runs of 2 s: a grid of 4 points (the last fails numerically: pitched at 85 deg and
-/// pitching) times 2 draws of the current. A failed run is a row like the others.
-std::string SweepText(int seed = 3) {
-  return "name: short\nbase: " + kSource +
-         "/scenarios/paper-hr.yaml\nset: {simulation.duration: 2}\n"
-         "grid:\n  initial.attitude_deg: [[0, 0, 0], [0, 85, 0]]\n"
-         "  initial.nu: [auto, [0, 0, 0, 0, 1, 0]]\n"
-         "monte_carlo:\n  samples: 2\n  seed: " +
-         std::to_string(seed) + "\n  uniform: {environment.current.speed: [0.0, 0.05]}\n";
-}
+/// 8 runs of 2 s (testing::SmallSweepText).
+std::string SweepText(int seed = 3) { return testing::SmallSweepText(seed); }
 
 /// The paths whose content differs between two snapshots (for a short message).
 std::string Changed(const std::map<std::string, std::string>& a,

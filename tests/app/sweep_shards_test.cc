@@ -29,17 +29,8 @@ using testing::SweepOutputsDiffer;
 using testing::TempDir;
 using testing::WriteFile;
 
-const std::string kSource = HANDY_SOURCE_DIR;
-
-/// 8 runs of 2 s, one grid point failing numerically (as in sweep_resume_test.cc).
-std::string SweepText(int seed) {
-  return "name: short\nbase: " + kSource +
-         "/scenarios/paper-hr.yaml\nset: {simulation.duration: 2}\n"
-         "grid:\n  initial.attitude_deg: [[0, 0, 0], [0, 85, 0]]\n"
-         "  initial.nu: [auto, [0, 0, 0, 0, 1, 0]]\n"
-         "monte_carlo:\n  samples: 2\n  seed: " +
-         std::to_string(seed) + "\n  uniform: {environment.current.speed: [0.0, 0.05]}\n";
-}
+/// 8 runs of 2 s (testing::SmallSweepText).
+std::string SweepText(int seed) { return testing::SmallSweepText(seed); }
 
 class SweepShards : public ::testing::Test {
  protected:

@@ -2,12 +2,23 @@
 
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <string>
 #include <vector>
 
 #include "testing/cli.h"
 
 namespace handy::testing {
 namespace fs = std::filesystem;
+
+std::string SmallSweepText(int seed, int samples) {
+  return "name: short\nbase: " + std::string(HANDY_SOURCE_DIR) +
+         "/scenarios/paper-hr.yaml\nset: {simulation.duration: 2}\n"
+         "grid:\n  initial.attitude_deg: [[0, 0, 0], [0, 85, 0]]\n"
+         "  initial.nu: [auto, [0, 0, 0, 0, 1, 0]]\n"
+         "monte_carlo:\n  samples: " +
+         std::to_string(samples) + "\n  seed: " + std::to_string(seed) +
+         "\n  uniform: {environment.current.speed: [0.0, 0.05]}\n";
+}
 
 namespace {
 

@@ -22,6 +22,12 @@ std::string SummaryMdWithoutWallClock(const std::string& md);
 /// file that differs and how (for a test's message).
 std::string SweepOutputsDiffer(const std::filesystem::path& a, const std::filesystem::path& b);
 
+/// The small sweep of the resume, shard and MPI tests: 2 s runs of paper-hr on a grid of 4
+/// points (the last fails numerically at once: pitched at 85 deg and pitching) times `samples`
+/// draws of the current, seeded with `seed`. Runs differ in length of work; a failed run is a
+/// row like the others.
+std::string SmallSweepText(int seed, int samples = 2);
+
 /// Every path under `dir` with its type and a hash of its content (to check nothing changed).
 std::map<std::string, std::string> FolderSnapshot(const std::filesystem::path& dir);
 
