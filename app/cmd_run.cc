@@ -104,7 +104,9 @@ int Run(const RunCommandOptions& o) {
   if (!o.quiet) run_options.progress = [&](double f, double t) { progress.Update(f, t); };
   io::InstallStopHandlers();  // SIGINT, SIGTERM: stop at the next step, write nothing
   run_options.stop = io::StopFlag();
-  const io::RunResult result = io::RunScenario(scenario, run_options);
+  // The timeseries is written into the staging folder as the run goes; a run that does not
+  // finish leaves nothing.
+  const io::RunResult result = io::RunScenarioToFolder(scenario, out, o.force, run_options);
   if (io::StopSignal() != 0) {
     PrintError(fmt::format("run {} interrupted by {} at t = {:.3f} s; nothing was written",
                            scenario.name, io::SignalName(io::StopSignal()),
@@ -115,7 +117,6 @@ int Run(const RunCommandOptions& o) {
     PrintError("run " + scenario.name + " failed: " + result.message + "; nothing was written");
     return kExitRunFailed;
   }
-  io::WriteRunFolder(result, out, o.force);
   if (!o.quiet) {
     PrintSummary(result, out);
     PrintEasedJunctions(scenario);
@@ -147,7 +148,8 @@ void RegisterRunCommand(CommandSet& commands) {
   cmd->footer(
       "Example:\n"
       "  handy run scenarios/paper-hp.yaml --set trajectory.speed=0.3 --out out/hp-fast\n"
-      "Exit codes: 0 done, 2 bad input, 3 the simulation failed numerically (nothing written), "
+      "Exit codes: 0 done, 1 I/O error (or another command wrote the new --out meanwhile), 2 bad "
+      "input, 3 the simulation failed numerically (nothing written), "
       "130 / 143 interrupted by SIGINT / SIGTERM (nothing written).");
 }
 

@@ -3,7 +3,8 @@
 // scratch folder, which is in memory under /dev/shm); a study (`runs:`) or a sweep (`base:`) of
 // at most kMaxRuns runs is validated and run, each run cut to 200 steps by command-line
 // overrides, with one job. Checked: a finished run's timeseries and metrics hold only finite
-// numbers, and every writer succeeds (an exception from one is a bug).
+// numbers, the streamed run folder (RunScenarioToFolder, handy run's) has the same timeseries and
+// metrics, and every writer succeeds (an exception from one is a bug).
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -54,6 +55,22 @@ void RunOneScenario(const std::string& path) {
   if (r.finished()) {
     CheckFinite(ReadFile(out / "timeseries.csv"), "the timeseries of a finished run");
     CheckFinite(ReadFile(out / "metrics.json"), "metrics.json of a finished run");
+  }
+  // handy run's way, the timeseries streamed (output.every, output.max_samples): the same file
+  // and metrics as the in-memory run's; a run that does not finish leaves nothing.
+  const fuzz::fs::path streamed = fuzz::Scratch() / "out" / "streamed";
+  const io::RunResult t = io::RunScenarioToFolder(s, streamed, /*force=*/true);
+  fuzz::Check(t.status == r.status, "the streamed run ended otherwise than the in-memory one");
+  if (t.finished()) {
+    fuzz::Check(ReadFile(streamed / "timeseries.csv") == ReadFile(out / "timeseries.csv"),
+                "the streamed timeseries differs from the in-memory one");
+    for (const MetricField& f : kMetricFields) {
+      const double a = f.Value(t.metrics), b = f.Value(r.metrics);
+      fuzz::Check(a == b || (a != a && b != b), "a streamed metric differs: " + std::string(f.key));
+    }
+  } else {
+    std::error_code ec;
+    fuzz::fs::remove_all(streamed, ec);  // a folder of an earlier input (--force) may stay
   }
 }
 

@@ -143,10 +143,11 @@ int RenameNoReplace(const fs::path& from, const fs::path& to) {
   return std::rename(from.c_str(), to.c_str());
 }
 
-InputError Appeared(const fs::path& target) {
-  return Refuse(target,
-                "the output folder appeared while this command ran (another handy writing it?); "
-                "it was not replaced: choose another --out, or use --force to replace it");
+FolderAppearedError Appeared(const fs::path& target) {
+  return FolderAppearedError(
+      target,
+      "the output folder appeared while this command ran (another handy writing it?); "
+      "it was not replaced: choose another --out, or use --force to replace it");
 }
 
 InputError NotHandys(const fs::path& target) {
@@ -252,6 +253,12 @@ StagedFolder::StagedFolder(const fs::path& target, bool force)
   parent_ = target_.parent_path();
   if (parent_.empty()) parent_ = ".";
   std::error_code ec;
+  // The highest folder on the way that does not exist yet: removed again (when empty) if this
+  // folder is never committed, so that a failed or interrupted command leaves nothing at all.
+  for (fs::path p = parent_; !p.empty() && !fs::exists(fs::symlink_status(p, ec));
+       p = p.parent_path()) {
+    created_ = p;
+  }
   fs::create_directories(parent_, ec);
   if (ec) throw Refuse(parent_, "cannot create the folder: " + ec.message());
   RemoveStaleStagingFolders(parent_);
@@ -265,7 +272,12 @@ StagedFolder::StagedFolder(const fs::path& target, bool force)
 
 StagedFolder::~StagedFolder() {
   std::error_code ec;
-  if (!committed_) fs::remove_all(path_, ec);
+  if (committed_) return;
+  fs::remove_all(path_, ec);
+  if (created_.empty()) return;
+  for (fs::path p = parent_;; p = p.parent_path()) {  // up to created_, each only when empty
+    if (!fs::remove(p, ec) || ec || p == created_ || p.empty()) break;
+  }
 }
 
 void StagedFolder::Commit(const char* state) {
@@ -284,7 +296,9 @@ void StagedFolder::Commit(const char* state) {
     }
     if (!force_) throw Appeared(target_);
   } else if (!fs::is_directory(st)) {
-    throw Refuse(target_, "the output path appeared while this command ran and is not a folder");
+    throw FolderAppearedError(target_,
+                              "the output path appeared while this command ran and is not a "
+                              "folder");
   } else if (!force_) {
     // Empty at the check: rename(2) replaces an empty folder and fails on a non-empty one, so
     // one that another writer filled meanwhile is never replaced.

@@ -109,7 +109,9 @@ std::vector<Scenario> ValidateStudy(const Study& study) {
     const StudyRun& run = study.runs[i];
     try {
       Scenario s = LoadScenario(run.scenario_file, OverrideTexts(run.overrides));
-      BuildScenario(s);  // design rules, vehicle checks: everything short of running
+      // Design rules, vehicle checks: everything short of running; and the samples the run
+      // will hold in memory (output.max_samples).
+      CheckRunSize(s, BuildScenario(s), /*samples_in_memory=*/true);
       scenarios.push_back(std::move(s));
     } catch (const InputError& e) {
       errors.push_back(DescribeRunError(run, i, e));

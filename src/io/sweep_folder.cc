@@ -339,9 +339,9 @@ SweepFolder SweepFolder::Create(const fs::path& dir, bool force, const Sweep& sw
   }
   if (::mkdir(dir.c_str(), 0777) != 0) {
     if (errno == EEXIST) {
-      throw FolderError(dir,
-                        "the output folder appeared while this command ran (another handy "
-                        "writing it?); it was not replaced: choose another --out");
+      throw FolderAppearedError(dir,
+                                "the output folder appeared while this command ran (another "
+                                "handy writing it?); it was not replaced: choose another --out");
     }
     throw FolderError(dir, std::string("cannot create the output folder: ") + std::strerror(errno));
   }

@@ -222,8 +222,9 @@ SimulationStatus Simulator::Step(Sample* s) noexcept {
   return k_ >= num_steps_ ? SimulationStatus::kFinished : SimulationStatus::kRunning;
 }
 
-SimulationStatus Simulator::Run(std::vector<Sample>* log, void (*progress)(double, void*),
-                                void* progress_data, const std::atomic<bool>* stop) {
+template <class Put>
+SimulationStatus Simulator::RunWith(bool keep, Put put, void (*progress)(double, void*),
+                                    void* progress_data, const std::atomic<bool>* stop) {
   Sample s;
   SimulationStatus st = SimulationStatus::kRunning;
   const long every = num_steps_ / 100 > 0 ? num_steps_ / 100 : 1;
@@ -238,13 +239,13 @@ SimulationStatus Simulator::Run(std::vector<Sample>* log, void (*progress)(doubl
     st = Step(&s);
     // A failing step's sample is kept when finite: it is the step that diverged, whose
     // thrust the metrics count; a NaN of the controller's is not written anywhere.
-    if (log &&
+    if (keep &&
         (st == SimulationStatus::kRunning || st == SimulationStatus::kFinished || IsFinite(s))) {
-      log->push_back(s);
+      put(s);
     }
     if (progress && k_ % every == 0) progress(static_cast<double>(k_) / num_steps_, progress_data);
   }
-  if (st == SimulationStatus::kFinished && log) {
+  if (st == SimulationStatus::kFinished && keep) {
     // The final state, with the control that would be applied there (not applied).
     Sample last;
     last.t = t_;
@@ -262,9 +263,21 @@ SimulationStatus Simulator::Run(std::vector<Sample>* log, void (*progress)(doubl
     controller_.Step(in, 0.0, &last.control);
     last.force = plant_.Forces(last.control.u, t_);
     if (quaternion_) last.quaternion = plant_.quaternion();
-    log->push_back(last);
+    put(last);
   }
   return st;
+}
+
+SimulationStatus Simulator::Run(std::vector<Sample>* log, void (*progress)(double, void*),
+                                void* progress_data, const std::atomic<bool>* stop) {
+  return RunWith(
+      log != nullptr, [log](const Sample& s) { log->push_back(s); }, progress, progress_data, stop);
+}
+
+SimulationStatus Simulator::Run(SampleSink& sink, void (*progress)(double, void*),
+                                void* progress_data, const std::atomic<bool>* stop) {
+  return RunWith(
+      true, [&sink](const Sample& s) { sink.Put(s); }, progress, progress_data, stop);
 }
 
 }  // namespace handy

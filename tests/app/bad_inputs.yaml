@@ -1791,3 +1791,54 @@ cases:
     args: ["run", "scenarios/rsm-paper-t4-failure.yaml", "--set", "controller.blend.policy=constant"]
     exit: 2
     message: ["controller.reconfiguration.policy", "blend"]
+  - name: set_output_every_zero
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "output.every=0"]
+    exit: 2
+    message: "--set output.every"
+  - name: set_output_every_fraction
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "output.every=1.5"]
+    exit: 2
+    message: "--set output.every"
+  - name: set_output_every_negative
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "output.every=-1"]
+    exit: 2
+    message: "--set output.every"
+  - name: set_output_every_word
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "output.every=all"]
+    exit: 2
+    message: "--set output.every"
+  - name: set_output_max_samples_zero
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "output.max_samples=0"]
+    exit: 2
+    message: "--set output.max_samples"
+  - name: output_unknown_key
+    args: ["run", "cases/s.yaml"]
+    files:
+      s.yaml:
+        from: scenarios/paper-hp.yaml
+        append: "output:\n  evry: 10\n"
+    exit: 2
+    message: ["cases/s.yaml: output.evry", "every", "max_samples"]
+  # 15,769,912 steps without decimation: 15,769,913 rows over the limit of 10^7, refused at once
+  # (the key to raise named, and the every that fits).
+  - name: run_over_the_sample_limit
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "simulation.dt=0.00001"]
+    exit: 2
+    message: ["scenarios/paper-hp.yaml: output.max_samples", "15769913 rows to timeseries.csv", "raise output.max_samples", "output.every (every >= 2 fits)"]
+  - name: run_over_a_lowered_sample_limit
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "output.max_samples=1000"]
+    exit: 2
+    message: ["--set output.max_samples", "15771 rows", "more than the limit of 1000 rows"]
+  - name: compare_over_the_sample_limit
+    args: ["compare", "cases/st.yaml", "--no-plots", "--quiet"]
+    files:
+      st.yaml: |
+        name: s
+        base: ../scenarios/paper-hp.yaml
+        runs:
+          - label: short
+            set: {simulation.duration: 1}
+          - label: long
+            set: {output.max_samples: 100, output.every: 10}
+    exit: 2
+    message: ["runs[1]", "output.max_samples", "15771 samples in memory"]

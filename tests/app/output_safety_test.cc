@@ -181,7 +181,9 @@ TEST_F(OutputSafety, OfTwoWritersOfTheSameNewFolderTheSecondToCommitFails) {
   const auto b_wrote = Snapshot(work_ / "out" / "x");
   WriteFile(hook / "go", "");
   const CliResult ra = a.Wait();
-  EXPECT_EQ(ra.exit_code, 2) << ra.err;
+  // The loser is not bad input (exit 2 is for what is found before anything runs): exit 1,
+  // naming the path.
+  EXPECT_EQ(ra.exit_code, 1) << ra.err;
   EXPECT_THAT(ra.err, HasSubstr("handy: error: out/x: the output folder appeared while"));
   // B's folder is whole (100 steps, not A's 200), and A left no staging folder behind.
   EXPECT_EQ(Snapshot(work_ / "out" / "x"), b_wrote);

@@ -84,9 +84,8 @@ TEST(Signals, AStudyStopsAndRemovesItsStaging) {
     EXPECT_THAT(r.err, HasSubstr(std::string("handy: error: compare paper interrupted by ") +
                                  s.name + " (0 of 5 runs done); nothing was written"))
         << s.name;
-    // out/ was created for the staging folder, which is gone.
-    EXPECT_EQ(Entries(dir.path()), std::vector<std::string>{"out"}) << s.name;
-    EXPECT_EQ(Entries(dir.path() / "out"), std::vector<std::string>{}) << s.name;
+    // out/ was created for the staging folder: both are gone.
+    EXPECT_EQ(Entries(dir.path()), std::vector<std::string>{}) << s.name;
   }
 }
 

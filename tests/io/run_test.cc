@@ -1,10 +1,15 @@
 // The run folder: exact CSV header and row count, metrics.json keys, refusal of a non-empty
-// folder, --force replacing it only after success, and no temporary folder left behind.
+// folder, --force replacing it only after success, and no temporary folder left behind. The
+// streamed run folder of handy run (RunScenarioToFolder): byte for byte the in-memory one with
+// output.every 1, rows 0, N, 2N, ... and the last with output.every N, metrics that do not
+// depend on N, output.max_samples refusing a run before it starts, a failed run leaving nothing.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
+#include "handy/io/builder.h"
 #include "handy/io/run.h"
 #include "testing/cli.h"
 
@@ -115,6 +120,168 @@ TEST(RunFolder, RefusesNonEmptyFolderWithoutForce) {
   // An empty folder needs no --force.
   fs::create_directory(dir.path() / "empty");
   EXPECT_NO_THROW(WriteRunFolder(r, dir.path() / "empty", false));
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream ss(text);
+  for (std::string line; std::getline(ss, line);) lines.push_back(line);
+  return lines;
+}
+
+/// metrics.json without the wall-clock numbers.
+nlohmann::json MetricsOf(const fs::path& run) {
+  nlohmann::json m = nlohmann::json::parse(ReadFile(run / "metrics.json"));
+  m.erase("wall_time_s");
+  m.erase("steps_per_second");
+  return m;
+}
+
+/// The scenarios whose timeseries have every optional column between them: F_cmd_ and the
+/// measured state (the real plant), the quaternion, the reconfiguration count (T4's failure).
+struct Streamed {
+  std::string scenario;
+  std::vector<std::string> overrides;
+};
+const std::vector<Streamed> kStreamed = {
+    {"paper-hp", {"simulation.duration=2"}},
+    {"paper-hp-real-plant", {"simulation.duration=3"}},
+    {"paper-hp", {"simulation.duration=2", "simulation.attitude=quaternion"}},
+    {"rsm-paper-t4-failure", {}},  // the switch at 21 s, to the end
+};
+
+std::string ScenarioFile(const std::string& name) {
+  return std::string(HANDY_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+TEST(StreamedRunFolder, WithEveryOneIsTheInMemoryFolderByteForByte) {
+  // The in-memory path (RunScenario, then WriteRunFolder) is what handy run did before its
+  // timeseries was streamed; compare still takes it.
+  for (const Streamed& c : kStreamed) {
+    const Scenario s = LoadScenario(ScenarioFile(c.scenario), c.overrides);
+    TempDir dir;
+    const RunResult memory = RunScenario(s);
+    ASSERT_TRUE(memory.finished()) << memory.message;
+    WriteRunFolder(memory, dir.path() / "memory", false);
+    const RunResult streamed = RunScenarioToFolder(s, dir.path() / "streamed", false);
+    ASSERT_TRUE(streamed.finished()) << streamed.message;
+    EXPECT_TRUE(streamed.samples.empty());  // none kept
+    const std::string a = ReadFile(dir.path() / "memory" / "timeseries.csv");
+    const std::string b = ReadFile(dir.path() / "streamed" / "timeseries.csv");
+    EXPECT_EQ(Lines(b).size(), static_cast<size_t>(memory.metrics.steps) + 2) << c.scenario;
+    EXPECT_TRUE(a == b) << c.scenario << ": the streamed timeseries differs";
+    EXPECT_EQ(MetricsOf(dir.path() / "streamed"), MetricsOf(dir.path() / "memory")) << c.scenario;
+    EXPECT_EQ(ReadFile(dir.path() / "streamed" / "scenario.yaml"),
+              ReadFile(dir.path() / "memory" / "scenario.yaml"));
+    EXPECT_TRUE(fs::is_regular_file(dir.path() / "streamed" / kOutputMarker));
+  }
+  // The reconfiguration column counts the switch (0 before 21 s, 1 after): the streamed rows
+  // read the controller's plan as the run goes.
+  TempDir dir;
+  RunScenarioToFolder(LoadScenario(ScenarioFile("rsm-paper-t4-failure")), dir.path() / "r", false);
+  const std::vector<std::string> lines = Lines(ReadFile(dir.path() / "r" / "timeseries.csv"));
+  ASSERT_EQ(lines[0].substr(lines[0].rfind(',') + 1), "reconfiguration");
+  EXPECT_EQ(lines[1].substr(lines[1].rfind(',') + 1), "0");
+  EXPECT_EQ(lines.back().substr(lines.back().rfind(',') + 1), "1");
+}
+
+TEST(StreamedRunFolder, EveryNWritesRowsZeroNTwoNAndTheLast) {
+  TempDir dir;
+  const std::string hp = ScenarioFile("paper-hp");
+  RunScenarioToFolder(LoadScenario(hp, {"simulation.duration=1"}), dir.path() / "all", false);
+  for (const int every : {7, 10, 1000}) {  // 100 steps: not a multiple of 7, a multiple of 10
+    const fs::path out = dir.path() / ("every" + std::to_string(every));
+    const RunResult r = RunScenarioToFolder(
+        LoadScenario(hp, {"simulation.duration=1", "output.every=" + std::to_string(every)}), out,
+        false);
+    ASSERT_TRUE(r.finished()) << r.message;
+    ASSERT_EQ(r.metrics.steps, 100);
+    const std::vector<std::string> all = Lines(ReadFile(dir.path() / "all" / "timeseries.csv"));
+    const std::vector<std::string> some = Lines(ReadFile(out / "timeseries.csv"));
+    // The header, then the samples k = 0, every, 2 every, ... < 100, then k = 100 (t_end).
+    std::vector<std::string> expected = {all[0]};
+    for (int k = 0; k < 100; k += every) expected.push_back(all[static_cast<size_t>(k) + 1]);
+    expected.push_back(all[101]);
+    EXPECT_EQ(some, expected) << "every " << every;
+    EXPECT_EQ(static_cast<long>(some.size()) - 1, TimeseriesRows(100, every));
+    EXPECT_EQ(some.back().substr(0, some.back().find(',')), "1");  // t = 1 s
+  }
+  EXPECT_EQ(TimeseriesRows(100, 7), 16);  // 0, 7, ..., 98 and 100
+  EXPECT_EQ(TimeseriesRows(100, 10), 11);
+  EXPECT_EQ(TimeseriesRows(100, 1), 101);
+  EXPECT_EQ(TimeseriesRows(100, 1000), 2);
+}
+
+TEST(StreamedRunFolder, MetricsDoNotDependOnEvery) {
+  // From every sample, not the written ones: peaks, RMS and the thrust effort of every = 1 and
+  // every = 7 are equal to the last bit (with a start left out, and with the plant's effects).
+  for (const Streamed& c :
+       std::vector<Streamed>{{"paper-hp", {"simulation.duration=20", "simulation.metrics_from=3"}},
+                             {"paper-hp-real-plant", {"simulation.duration=5"}}}) {
+    TempDir dir;
+    std::vector<std::string> o7 = c.overrides;
+    o7.push_back("output.every=7");
+    const Scenario s1 = LoadScenario(ScenarioFile(c.scenario), c.overrides);
+    const RunResult one = RunScenarioToFolder(s1, dir.path() / "1", false);
+    const RunResult seven =
+        RunScenarioToFolder(LoadScenario(ScenarioFile(c.scenario), o7), dir.path() / "7", false);
+    const RunResult memory = RunScenario(s1);
+    for (const MetricField& f : kMetricFields) {
+      EXPECT_EQ(f.Value(seven.metrics), f.Value(one.metrics)) << c.scenario << " " << f.key;
+      EXPECT_EQ(f.Value(one.metrics), f.Value(memory.metrics)) << c.scenario << " " << f.key;
+    }
+    EXPECT_GT(one.metrics.thrust_effort_N2s, 0.0);
+    EXPECT_EQ(seven.metrics.steps, one.metrics.steps);
+    EXPECT_EQ(seven.metrics.sim_time_s, one.metrics.sim_time_s);
+    nlohmann::json m1 = MetricsOf(dir.path() / "1"), m7 = MetricsOf(dir.path() / "7");
+    EXPECT_EQ(m7, m1);
+    EXPECT_LT(Lines(ReadFile(dir.path() / "7" / "timeseries.csv")).size(),
+              Lines(ReadFile(dir.path() / "1" / "timeseries.csv")).size() / 6);
+  }
+}
+
+TEST(StreamedRunFolder, OutputMaxSamplesRefusesARunBeforeItStarts) {
+  TempDir dir;
+  const std::string hp = ScenarioFile("paper-hp");
+  const fs::path out = dir.path() / "out" / "run";
+  // 100 steps: 101 rows. At the limit it runs; one row over, it is refused, naming the key.
+  EXPECT_TRUE(RunScenarioToFolder(
+                  LoadScenario(hp, {"simulation.duration=1", "output.max_samples=101"}), out, false)
+                  .finished());
+  fs::remove_all(dir.path() / "out");
+  try {
+    RunScenarioToFolder(LoadScenario(hp, {"simulation.duration=1", "output.max_samples=100"}), out,
+                        false);
+    ADD_FAILURE() << "101 rows over a limit of 100 were not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "output.max_samples");
+    EXPECT_EQ(e.where(), "--set");
+    EXPECT_NE(e.message().find("101 rows"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("output.every (every >= 2 fits)"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));  // nothing created, not even the staging folder
+  // Decimated to fit: every 2 gives 51 rows.
+  const RunResult r = RunScenarioToFolder(
+      LoadScenario(hp, {"simulation.duration=1", "output.max_samples=100", "output.every=2"}), out,
+      false);
+  EXPECT_TRUE(r.finished());
+  EXPECT_EQ(Lines(ReadFile(out / "timeseries.csv")).size(), 52u);
+  // compare holds every sample of a run in memory: 101 samples over 100, whatever every is.
+  const Scenario s =
+      LoadScenario(hp, {"simulation.duration=1", "output.max_samples=100", "output.every=2"});
+  EXPECT_NO_THROW(CheckRunSize(s, BuildScenario(s), false));
+  EXPECT_THROW(CheckRunSize(s, BuildScenario(s), true), InputError);
+  const Scenario fits = LoadScenario(hp, {"simulation.duration=1", "output.max_samples=101"});
+  EXPECT_NO_THROW(CheckRunSize(fits, BuildScenario(fits), true));
+}
+
+TEST(StreamedRunFolder, AFailedRunWritesNothing) {
+  TempDir dir;
+  const RunResult r =
+      RunScenarioToFolder(LoadScenario(ScenarioFile("paper-noh")), dir.path() / "noh", false);
+  EXPECT_FALSE(r.finished());
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_TRUE(fs::is_empty(dir.path()));  // neither the folder nor its staging folder
 }
 
 }  // namespace

@@ -2,10 +2,10 @@
 // Simulator::Step and a whole Simulator::Run with a reserved log, with and without saturated
 // thrusters, with the plant's effects (thruster response, faults, noise, delay, a control
 // period of several steps) and with the quaternion plant, make no heap call
-// (testing/allocation_counter.h counts them), nor 1500 steps through an eased junction (positions
-// by quadrature, the LOS projection onto an easement) with H_p, LOS and SMC, nor the steps across a
-// reconfiguration after a thruster failure. Each controller kind's Step alone is covered by the
-// controller contract (tests/control).
+// (testing/allocation_counter.h counts them), nor a Run streaming its samples into a sink, nor 1500
+// steps through an eased junction (positions by quadrature, the LOS projection onto an easement)
+// with H_p, LOS and SMC, nor the steps across a reconfiguration after a thruster failure. Each
+// controller kind's Step alone is covered by the controller contract (tests/control).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -51,6 +51,16 @@ std::vector<Thruster> LimitedRsmThrusters(double limit) {
   return t;
 }
 
+/// A sink that allocates nothing: the times of the samples it is given, in a fixed array.
+struct StreamedTimes final : SampleSink {
+  void Put(const Sample& s) noexcept override {
+    if (n < 1001) t[n] = s.t;
+    ++n;
+  }
+  double t[1001] = {};
+  long n = 0;
+};
+
 void ExpectSimulatorAllocationFree(
     std::shared_ptr<const VehicleModel> model, bool expect_saturation,
     const SimulationConfig& config = testing::PaperStart(Vector3(0.0, 0.05, 2.0))) {
@@ -89,6 +99,19 @@ void ExpectSimulatorAllocationFree(
   }
   EXPECT_EQ(st, SimulationStatus::kFinished) << sim.message();
   EXPECT_EQ(log.size(), 1001u);
+  EXPECT_EQ(counted, 0);
+  // Simulator::Run streaming into a sink (a run folder's timeseries written as it goes): the
+  // run itself makes no heap call; the sink here keeps the samples' times in place.
+  sim.Reset();
+  StreamedTimes sink;
+  {
+    testing::AllocationWindow w;
+    st = sim.Run(sink);
+    counted = w.count();
+  }
+  EXPECT_EQ(st, SimulationStatus::kFinished) << sim.message();
+  EXPECT_EQ(sink.n, 1001);
+  EXPECT_EQ(sink.t[1000], log.back().t);
   EXPECT_EQ(counted, 0);
 }
 

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace handy::io {
@@ -21,6 +22,15 @@ struct Scenario;
 /// The file handy puts in every output folder it writes: --force replaces only folders that
 /// hold it.
 inline constexpr char kOutputMarker[] = ".handy-output";
+
+/// The output folder appeared while the command ran (another writer committed it first): not
+/// bad input but a lost race, so the CLI exits 1 (std::runtime_error), not 2. what() is
+/// "DIR: the output folder appeared while this command ran ...".
+class FolderAppearedError : public std::runtime_error {
+ public:
+  FolderAppearedError(const std::filesystem::path& dir, const std::string& what)
+      : std::runtime_error(dir.string() + ": " + what) {}
+};
 
 /// Whether `name` can be one folder name: letters, digits, _ - . +, 1 to 64 characters, not
 /// starting with '.' or '-' (so never ".", "..", a path or a hidden or option-like name).
@@ -55,7 +65,8 @@ int RemoveStaleStagingFolders(const std::filesystem::path& parent);
 
 /// A hidden sibling folder of `target` to write into, with the marker in it; Commit() renames
 /// it to target. So a failed command leaves no half-written output, and an old folder stays
-/// until the new one is complete. The destructor removes it when not committed.
+/// until the new one is complete. The destructor removes it when not committed, and the
+/// folders above it that it created (`out/`), when they are empty.
 class StagedFolder {
  public:
   /// CheckOutputFolder(target, force), then creates the folders above target, removes stale
@@ -69,13 +80,14 @@ class StagedFolder {
   const std::filesystem::path& path() const noexcept { return path_; }
   /// Puts the staging folder in target's place (after the test hook TestPause("commit"),
   /// interrupt.h). Without force, a target that appeared since
-  /// the check (another writer) is not replaced: InputError naming it, and this folder is
-  /// removed. With force, a target is replaced only when it holds kOutputMarker. `state` goes
+  /// the check (another writer) is not replaced: FolderAppearedError naming it, and this folder
+  /// is removed. With force, a target is replaced only when it holds kOutputMarker. `state` goes
   /// into the marker: "complete", or "interrupted" for a sweep that kept its finished runs.
   void Commit(const char* state = "complete");
 
  private:
   std::filesystem::path target_, parent_, path_;
+  std::filesystem::path created_;  // the highest folder above target that this created, if any
   bool force_;
   bool committed_ = false;
 };

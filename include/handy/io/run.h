@@ -22,6 +22,8 @@
 
 namespace handy::io {
 
+struct BuiltScenario;  // handy/io/builder.h
+
 struct RunOptions {
   /// Called about every 1% of the run with the fraction done and the simulated time [s];
   /// may be empty.
@@ -58,7 +60,10 @@ struct RunResult {
   /// the `reconfiguration` column, metrics.json the switches.
   bool logs_reconfiguration = false;
   std::vector<Reconfiguration> reconfigurations;  ///< planned switches; t set for those made
-  std::vector<Sample> samples;  ///< t_0 .. t_N (a failed run: up to the failing step)
+  /// timeseries.csv holds samples 0, every, 2 every, ... and the last (output.every).
+  int every = 1;
+  std::vector<Sample> samples;  ///< t_0 .. t_N (a failed run: up to the failing step); empty
+                                ///< after RunScenarioToFolder, which keeps none
   Metrics metrics;              ///< steps and sim_time_s are the simulator's
   double wall_time_s = 0.0;     ///< [s] simulation only
   double steps_per_second = 0.0;
@@ -70,6 +75,27 @@ struct RunResult {
 /// Builds and runs the scenario. Bad input throws InputError; numerical trouble is not an
 /// exception: the result's status is not kFinished and message says when and what.
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
+
+/// handy run's way: builds the scenario, refuses a run whose timeseries.csv would have more than
+/// output.max_samples rows (CheckRunSize) before it starts, then runs it with its timeseries
+/// written as it goes into the staging folder of `dir` (rows of samples 0, every, 2 every, ...
+/// and of the final state; the metrics of every sample), in memory that does not grow with the
+/// run. A finished run's folder is committed (metrics.json, scenario.yaml, the marker); a failed
+/// or interrupted one leaves nothing (the staging folder is removed) and its result says why.
+/// The result holds no samples. Throws InputError (bad input, refusal) or std::runtime_error
+/// (I/O).
+RunResult RunScenarioToFolder(const Scenario& scenario, const std::filesystem::path& dir,
+                              bool force, const RunOptions& options = {});
+
+/// The rows of timeseries.csv of a run of `num_steps` steps written every `every`-th sample:
+/// t_0, t_every, ... and t_N, ceil(num_steps / every) + 1.
+long TimeseriesRows(long num_steps, int every);
+
+/// Refuses (InputError at output.max_samples, naming the file or the --set) a run whose output
+/// exceeds output.max_samples, before it starts: TimeseriesRows of its steps and output.every
+/// (with the size on disk it would take), or with `samples_in_memory` (compare, which keeps a
+/// run's samples until its folder is written) its steps + 1 samples (with the memory they take).
+void CheckRunSize(const Scenario& scenario, const BuiltScenario& built, bool samples_in_memory);
 
 /// Writes timeseries.csv, metrics.json, scenario.yaml and the marker into a staging folder
 /// beside dir and renames it to dir at the end (StagedFolder, output_folder.h): an existing
@@ -85,7 +111,8 @@ void WriteRunFolder(const RunResult& result, const std::filesystem::path& dir, b
 std::string TimeseriesHeader(const RunResult& result);
 /// The values of one row of the timeseries, in the header's order (saturated as 0 or 1).
 void TimeseriesRow(const RunResult& result, const Sample& sample, std::vector<double>* row);
-/// Writes the timeseries (header + one row per sample); throws std::runtime_error on I/O.
+/// Writes the timeseries (header + one row per sample, or every `result.every`-th and the last);
+/// throws std::runtime_error on I/O.
 void WriteTimeseriesCsv(const RunResult& result, const std::filesystem::path& file);
 /// metrics.json text (keys in the order of the shared brief).
 std::string MetricsJson(const RunResult& result);

@@ -142,6 +142,21 @@ struct SensorsConfig {
   }
 };
 
+/// `output:`: what a run writes (docs/configuration.md, "Bounded runs").
+struct OutputConfig {
+  /// timeseries.csv gets every N-th sample (t_0, t_N, t_2N, ...) and the final one; the metrics
+  /// still count every sample. 1: every sample.
+  int every = 1;
+  /// The most rows a run's timeseries.csv may have (and the most samples compare holds in memory
+  /// for a run); a run over it is refused before it starts.
+  int max_samples = 10000000;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("every", &every, AtLeast(1));
+    a->Visit("max_samples", &max_samples, AtLeast(1));
+  }
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -154,6 +169,7 @@ struct Scenario {
   PlantConfig plant;
   std::vector<FaultConfig> faults;
   SensorsConfig sensors;
+  OutputConfig output;
   /// The scenario file and the overrides applied, so that errors found later (building)
   /// name the right file or override.
   std::shared_ptr<const YamlSource> source;
@@ -177,6 +193,7 @@ struct Scenario {
     a->Visit("plant", &plant);
     a->Visit("faults", &faults, ListSize{0, 64});
     a->Visit("sensors", &sensors);
+    a->Visit("output", &output);
   }
 };
 

@@ -90,4 +90,31 @@ enum class LastSample { kFinalState, kApplied };
 Metrics ComputeMetrics(const std::vector<Sample>& samples, double dt, double from_s = 0.0,
                        LastSample last = LastSample::kFinalState);
 
+/// ComputeMetrics one sample at a time, for a run whose samples are not kept (a timeseries
+/// written as it goes, decimated or not): Add every sample t_0 .. t_N in order, then Finish.
+/// The numbers are those of ComputeMetrics on the same samples, bit for bit (ComputeMetrics is
+/// this loop). A sample's thrust enters the peak and the effort when the next one is added (its
+/// control was applied), the last one's only with LastSample::kApplied. Add neither allocates
+/// nor throws.
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(double dt, double from_s) noexcept : dt_(dt), from_s_(from_s) {}
+  void Add(const Sample& s) noexcept;
+  Metrics Finish(LastSample last = LastSample::kFinalState) const noexcept;
+  long samples() const noexcept { return samples_; }
+
+ private:
+  double dt_, from_s_;
+  long samples_ = 0;
+  size_t counted_ = 0;
+  Vector3 max_e_ = Vector3::Zero(), sum_sq_ = Vector3::Zero();
+  double max_psi_ = 0.0, max_phi_ = 0.0, max_theta_ = 0.0;
+  double max_force_ = 0.0, effort_ = 0.0;
+  // The latest sample's thrust, counted once its control is known to have been applied.
+  bool pending_ = false;
+  double pending_max_ = 0.0, pending_sq_ = 0.0;
+  double last_t_ = 0.0;
+  Vector6 last_error_ = Vector6::Zero();
+};
+
 }  // namespace handy

@@ -87,6 +87,16 @@ struct Sample {
 /// sample: its files hold no NaN or inf).
 bool IsFinite(const Sample& s) noexcept;
 
+/// Receives the samples of Simulator::Run as the run makes them, instead of a vector of every
+/// sample (a long run's timeseries written as it goes, in constant memory). Put is called in
+/// the order t_0, t_1, ..., with the same samples Run would append to its log; it must not
+/// throw (a writer records its error and reports it after the run).
+class SampleSink {
+ public:
+  virtual ~SampleSink() = default;
+  virtual void Put(const Sample& sample) noexcept = 0;
+};
+
 class Simulator {
  public:
   /// `model` is the controller's vehicle and the plant's unless config.plant gives the plant
@@ -116,6 +126,10 @@ class Simulator {
   /// with the time in message() ("t = 1.000 s: interrupted").
   SimulationStatus Run(std::vector<Sample>* log, void (*progress)(double fraction, void*) = nullptr,
                        void* progress_data = nullptr, const std::atomic<bool>* stop = nullptr);
+  /// Run, with each sample given to `sink` as it is made (the same samples, in the same order,
+  /// as the log above receives). Neither the run nor its steps allocate; the sink may.
+  SimulationStatus Run(SampleSink& sink, void (*progress)(double fraction, void*) = nullptr,
+                       void* progress_data = nullptr, const std::atomic<bool>* stop = nullptr);
 
   double time() const noexcept { return t_; }
   /// [m] The point whose errors Sample::error holds (the config's, else the controller's).
@@ -133,6 +147,10 @@ class Simulator {
   /// s->control; false (message set) on a non-finite thrust.
   bool Control(const EulerTrig& c, Sample* s, double dt) noexcept;
   SimulationStatus Check(double t) noexcept;
+  /// Run's loop: put(sample) for each sample kept (only when `keep`).
+  template <class Put>
+  SimulationStatus RunWith(bool keep, Put put, void (*progress)(double, void*), void* progress_data,
+                           const std::atomic<bool>* stop);
 
   Controller& controller_;
   const Trajectory& trajectory_;
