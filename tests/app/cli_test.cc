@@ -69,7 +69,8 @@ INSTANTIATE_TEST_SUITE_P(
                {},
                kUnknownKey.c_str(),
                "FILE: speed: unknown key (valid keys at the top level: name, description, vehicle, "
-               "controller, trajectory, environment, initial, simulation, plant, faults, sensors)"},
+               "controller, trajectory, environment, initial, simulation, plant, faults, sensors, "
+               "output)"},
         BadRun{"wrong type",
                {"--set", "trajectory.rails=three"},
                "",
