@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -22,6 +23,7 @@
 #include "handy/io/sweep_report.h"
 #include "handy/io/tracking_point_design.h"
 #include "handy/io/yaml_reader.h"
+#include "handy/sim/metrics.h"
 
 #include "batch_common.h"
 #include "sweep_folder.h"
@@ -160,6 +162,40 @@ void CheckRun(const Sweep& sweep, const SweepRun& run, const std::string& which,
   } catch (const ConfigError& e) {
     throw InputError(sweep.file, "base", fmt::format("{} ({})", e.what(), which));
   }
+}
+
+/// The metrics of a run accumulated as its samples come (Simulator::Run into a sink): a sweep
+/// writes no timeseries, and the paper task's log alone is 15 MB a run, written and read once.
+class MetricsSink final : public SampleSink {
+ public:
+  MetricsSink(double dt, double from_s) noexcept : metrics_(dt, from_s) {}
+  void Put(const Sample& s) noexcept override { metrics_.Add(s); }
+  const MetricsAccumulator& metrics() const noexcept { return metrics_; }
+
+ private:
+  MetricsAccumulator metrics_;
+};
+
+/// A sweep's run: RunScenario's build and simulation (handy/io/run.h) with the metrics of the
+/// same samples in the same order, so they are RunScenario's bit for bit, but no log kept.
+void RunForMetrics(const Scenario& scenario, const std::atomic<bool>* stop, SweepRunOutcome* o) {
+  BuiltScenario b = BuildScenario(scenario);
+  Simulator& sim = *b.simulator;
+  MetricsSink sink(b.sim.dt, scenario.simulation.metrics_from);
+  const auto start = std::chrono::steady_clock::now();
+  const SimulationStatus st = sim.Run(sink, nullptr, nullptr, stop);
+  o->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  o->simulated = true;
+  o->status = st;
+  if (st != SimulationStatus::kFinished && st != SimulationStatus::kInterrupted)
+    o->message = sim.message();
+  o->solution = b.solution.name;
+  o->metrics = sink.metrics().Finish(st == SimulationStatus::kFinished ? LastSample::kFinalState
+                                                                       : LastSample::kApplied);
+  o->metrics.steps = sim.step_index();
+  o->metrics.sim_time_s = sim.time();
+  o->steps_per_second =
+      o->wall_time_s > 0.0 ? static_cast<double>(o->metrics.steps) / o->wall_time_s : 0.0;
 }
 
 }  // namespace
@@ -496,19 +532,7 @@ SweepRunOutcome RunSweepRun(const Sweep& sweep, const SweepRun& run, const Sweep
   try {
     Scenario scenario = LoadScenario(sweep.base, OverrideTexts(run.overrides));
     scenario.batch_run = run.index;  // its own noise seed
-    RunOptions run_options;
-    run_options.resolved_yaml = false;  // no run folder is written
-    run_options.stop = options.stop;
-    RunResult r = RunScenario(scenario, run_options);
-    o.metrics = r.metrics;
-    r.samples.clear();  // the timeseries is not kept: free it now
-    r.samples.shrink_to_fit();
-    o.simulated = true;
-    o.status = r.status;
-    o.message = r.message;
-    o.solution = r.solution;
-    o.wall_time_s = r.wall_time_s;
-    o.steps_per_second = r.steps_per_second;
+    RunForMetrics(scenario, options.stop, &o);
   } catch (const InputError& e) {
     // The builder throws a design rule broken by E before anything is simulated.
     o.forbidden = options.report_forbidden && IsForbiddenTrackingPoint(e);

@@ -526,6 +526,44 @@ TEST(RunSweep, ANumericallyFailingVariantIsAFailedRowAndTheOthersFinish) {
                 r.runs[3].message));
 }
 
+// A sweep's run keeps no log: it accumulates the metrics as the steps come (RunSweepRun), where
+// `handy run` computes them from the whole log (RunScenario, ComputeMetrics). Both must give
+// every metric bit for bit, on a finished run with metrics_from, a failed run (its failing step
+// counted, applied) and runs whose thrusters' forces differ from their commands (a lag, a fault).
+TEST(RunSweepRun, ItsMetricsAreRunScenariosBitForBit) {
+  TempDir dir;
+  const std::string file =
+      WriteFile(dir.path() / "s.yaml",
+                "name: short\nbase: " + kBase +
+                    "\nset:\n  simulation.duration: 3\n  simulation.metrics_from: 0.5\n"
+                    "  environment.current.speed: 0.05\n" +
+                    kFailingGrid +
+                    "  vehicle.thrusters[0].time_constant: [0, 0.2]\n"
+                    "  faults: [[], [{thruster: T3, at: 1.005, force: 0}]]\n");
+  const Sweep sweep = LoadSweep(file);
+  const std::vector<SweepRun> runs = ExpandSweep(sweep);
+  ASSERT_EQ(runs.size(), 16u);
+  size_t failed = 0;
+  for (const SweepRun& run : runs) {
+    const SweepRunOutcome o = RunSweepRun(sweep, run, {});
+    ASSERT_TRUE(o.simulated) << run.index << ": " << o.message;
+    Scenario scenario = LoadScenario(sweep.base, run.overrides);
+    scenario.batch_run = run.index;
+    const RunResult r = RunScenario(scenario);
+    EXPECT_EQ(o.status, r.status) << run.index;
+    EXPECT_EQ(o.message, r.message) << run.index;
+    EXPECT_EQ(o.solution, r.solution) << run.index;
+    EXPECT_EQ(o.metrics.steps, r.metrics.steps) << run.index;
+    EXPECT_EQ(o.metrics.sim_time_s, r.metrics.sim_time_s) << run.index;
+    EXPECT_EQ(o.metrics.from_s, r.metrics.from_s) << run.index;
+    for (const MetricField& f : kMetricFields) {
+      EXPECT_EQ(f.Value(o.metrics), f.Value(r.metrics)) << run.index << " " << f.key;
+    }
+    failed += r.finished() ? 0 : 1;
+  }
+  EXPECT_EQ(failed, 4u);  // the pitch-up start, with each thruster and fault variant
+}
+
 /// Every column but the wall-clock ones.
 std::vector<std::vector<std::string>> WithoutWallTime(const Table& t) {
   std::vector<std::vector<std::string>> rows;

@@ -201,7 +201,8 @@ struct SweepOptions {
   std::function<int(const std::vector<size_t>& todo, const SweepRunEnded& ended)> executor;
 };
 
-/// What became of one run (no samples: they are freed once the metrics are computed).
+/// What became of one run (no samples: a sweep's run keeps none, its metrics are accumulated
+/// as it runs).
 struct SweepRunOutcome {
   bool simulated = false;  ///< false: the run could not start (message says why)
   bool forbidden = false;  ///< not simulated: E breaks a design rule (report_forbidden)
