@@ -20,6 +20,7 @@
 #include "handy/io/output_folder.h"
 #include "handy/io/sweep.h"
 #include "handy/io/sweep_report.h"
+#include "handy/io/yaml_reader.h"
 #include "sweep_mpi.h"
 #include "sweep_progress.h"
 
@@ -108,6 +109,7 @@ int RunSweepWorker(const SweepCommandOptions& o, MpiSession& mpi) {
   io::SweepOptions options;
   options.jobs = Jobs(o, mpi.world());
   options.stop = io::StopFlag();
+  const io::YamlFileCache files;  // as RunSweep: the runs' base and vehicle files parsed once
   mpi.Work(*sweep, runs, options);
   return kExitOk;
 }

@@ -602,6 +602,7 @@ SweepResult RunSweep(const Sweep& sweep, const std::vector<SweepRun>& runs,
     folder.emplace(detail::SweepFolder::Create(out_dir, options.force, sweep, info));
     for (size_t i = shard.index; i < runs.size(); i += shard.count) todo.push_back(i);
   }
+  const YamlFileCache files;  // every run loads the same base and vehicle files: parsed once
   const auto start = std::chrono::steady_clock::now();
   TestPause("sweep-start");  // tests/app/sweep_resume_test.cc kills the sweep here
   size_t done = 0, failed = 0;

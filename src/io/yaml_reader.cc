@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -216,7 +218,55 @@ void ApplyOverride(YAML::Node root, const Override& o) {
   SetAt(root, parts, 0, value, o);
 }
 
+namespace {
+
+/// The trees of the files loaded while a YamlFileCache lives (LoadYamlFile).
+struct FileTrees {
+  std::mutex mutex;
+  int users = 0;  // YamlFileCache objects alive
+  std::map<std::string, YAML::Node> trees;
+};
+
+FileTrees& Trees() {
+  static FileTrees t;
+  return t;
+}
+
+YAML::Node ParseYamlFile(const std::string& path);
+
+}  // namespace
+
+YamlFileCache::YamlFileCache() {
+  FileTrees& t = Trees();
+  std::lock_guard<std::mutex> lock(t.mutex);
+  ++t.users;
+}
+
+YamlFileCache::~YamlFileCache() {
+  FileTrees& t = Trees();
+  std::lock_guard<std::mutex> lock(t.mutex);
+  if (--t.users == 0) t.trees.clear();
+}
+
 YAML::Node LoadYamlFile(const std::string& path) {
+  FileTrees& t = Trees();
+  {
+    std::lock_guard<std::mutex> lock(t.mutex);
+    // Cloned under the lock: yaml-cpp's const traversal of a tree is not safe from two threads.
+    const auto it = t.users > 0 ? t.trees.find(path) : t.trees.end();
+    if (it != t.trees.end()) return YAML::Clone(it->second);
+  }
+  YAML::Node root = ParseYamlFile(path);  // outside the lock: two first loads may both parse
+  std::lock_guard<std::mutex> lock(t.mutex);
+  if (t.users > 0 && t.trees.count(path) == 0) {
+    t.trees.emplace(path, YAML::Clone(root));  // the cache's own tree, never handed out
+  }
+  return root;
+}
+
+namespace {
+
+YAML::Node ParseYamlFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path, "", "expected a YAML file, got a folder");
@@ -250,6 +300,8 @@ YAML::Node LoadYamlFile(const std::string& path) {
   }
   return root;
 }
+
+}  // namespace
 
 YAML::Node UnsharedTree(const YAML::Node& root, const std::string& file) {
   size_t budget = kMaxUnsharedNodes;

@@ -76,6 +76,36 @@ TEST(LoadYamlFile, AFolderIsNotAFile) {
   }
 }
 
+// While a YamlFileCache lives, a file is parsed once: a later load returns the first tree even
+// when the file changed since, as a copy that the caller may change without changing the next
+// load's; a file that fails to load is not kept (it fails again, and loads once fixed); when
+// the last cache goes, loads read the file again.
+TEST(YamlFileCache, ParsesAFileOnceAndHandsOutCopies) {
+  TempDir dir;
+  const std::string f = WriteFile(dir.path() / "a.yaml", "x: 1\nlist: [1, 2]\n");
+  const std::string bad = (dir.path() / "b.yaml").string();
+  {
+    const YamlFileCache cache;
+    YAML::Node first = LoadYamlFile(f);
+    EXPECT_EQ(first["x"].as<int>(), 1);
+    first["x"] = 5;  // the caller's copy
+    first["list"].push_back(3);
+    WriteFile(dir.path() / "a.yaml", "x: 2\n");
+    const YAML::Node again = LoadYamlFile(f);
+    EXPECT_EQ(again["x"].as<int>(), 1);  // the first parse, not the file now nor the change
+    EXPECT_EQ(again["list"].size(), 2u);
+    {
+      const YamlFileCache nested;  // a second one: the same cache
+      EXPECT_EQ(LoadYamlFile(f)["x"].as<int>(), 1);
+    }
+    EXPECT_EQ(LoadYamlFile(f)["x"].as<int>(), 1);  // still cached: one cache left
+    EXPECT_THROW(LoadYamlFile(bad), InputError);   // no file
+    WriteFile(bad, "y: 3\n");
+    EXPECT_EQ(LoadYamlFile(bad)["y"].as<int>(), 3);
+  }
+  EXPECT_EQ(LoadYamlFile(f)["x"].as<int>(), 2);  // no cache: the file as it is
+}
+
 TEST(ParseOverride, RefusesAnEmptyValueAndTextThatIsNotUtf8) {
   EXPECT_EQ(ParseOverride("a.b=~").value, "~");  // an explicit YAML null is still a value
   EXPECT_THROW(ParseOverride("trajectory.speed="), InputError);

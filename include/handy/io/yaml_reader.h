@@ -76,6 +76,19 @@ void ApplyOverride(YAML::Node root, const Override& override_kv);
 /// value that is not UTF-8. The document must be a map.
 YAML::Node LoadYamlFile(const std::string& path);
 
+/// While one lives, LoadYamlFile parses each file once: a later load of the same path returns
+/// a deep copy (YAML::Clone) of the tree the first load parsed, whatever became of the file
+/// since. A sweep holds one while its runs run: every run loads the same base scenario and
+/// vehicle files, and parsing them was most of a run's set-up. Any thread may load while one
+/// lives; several may live at once (the cache is emptied when the last one goes).
+class YamlFileCache {
+ public:
+  YamlFileCache();
+  ~YamlFileCache();
+  YamlFileCache(const YamlFileCache&) = delete;
+  YamlFileCache& operator=(const YamlFileCache&) = delete;
+};
+
 /// "'abc'", "-1", "a list of 2 items", "a map", "nothing": what a node is, for messages. A long
 /// or unprintable scalar is quoted by QuotedText (never echoed whole).
 std::string DescribeNode(const YAML::Node& node);
