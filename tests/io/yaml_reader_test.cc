@@ -91,9 +91,10 @@ TEST(YamlFileCache, ParsesAFileOnceAndHandsOutCopies) {
     first["x"] = 5;  // the caller's copy
     first["list"].push_back(3);
     WriteFile(dir.path() / "a.yaml", "x: 2\n");
-    const YAML::Node again = LoadYamlFile(f);
+    YAML::Node again = LoadYamlFile(f);
     EXPECT_EQ(again["x"].as<int>(), 1);  // the first parse, not the file now nor the change
     EXPECT_EQ(again["list"].size(), 2u);
+    again["x"] = 6;  // a copy of the cache's tree too
     {
       const YamlFileCache nested;  // a second one: the same cache
       EXPECT_EQ(LoadYamlFile(f)["x"].as<int>(), 1);
