@@ -547,7 +547,7 @@ TEST(RunSweepRun, ItsMetricsAreRunScenariosBitForBit) {
   for (const SweepRun& run : runs) {
     const SweepRunOutcome o = RunSweepRun(sweep, run, {});
     ASSERT_TRUE(o.simulated) << run.index << ": " << o.message;
-    Scenario scenario = LoadScenario(sweep.base, run.overrides);
+    Scenario scenario = LoadScenario(sweep.base, OverrideTexts(run.overrides));
     scenario.batch_run = run.index;
     const RunResult r = RunScenario(scenario);
     EXPECT_EQ(o.status, r.status) << run.index;
