@@ -56,11 +56,17 @@ FAULTS = [
           "M.bottomRightCorner<3, 3>() = inertia_G - mass * S * S;",
           "M.bottomRightCorner<3, 3>() = inertia_G;"),
     Fault("current: sign of the body-rotation term", "src/model/vehicle_model.cc",
-          "nu_c_dot.head<3>() = -nu.tail<3>().cross(vc_body);",
-          "nu_c_dot.head<3>() = nu.tail<3>().cross(vc_body);"),
+          "nu_c_dot.head<3>() = -nu.tail<3>().cross(vc_body);\n  return M_inv_ * (tau - "
+          "CoriolisRigidBody(nu) - CoriolisAddedMass(nu_r) - Damping(nu_r) - g +\n"
+          "                   M_A_ * nu_c_dot);\n}\n\nVector6 VehicleModel::AccelerationFrom",
+          "nu_c_dot.head<3>() = nu.tail<3>().cross(vc_body);\n  return M_inv_ * (tau - "
+          "CoriolisRigidBody(nu) - CoriolisAddedMass(nu_r) - Damping(nu_r) - g +\n"
+          "                   M_A_ * nu_c_dot);\n}\n\nVector6 VehicleModel::AccelerationFrom"),
     Fault("current: rigid-body Coriolis on nu_r", "src/model/vehicle_model.cc",
-          "return M_inv_ * (tau - CoriolisRigidBody(nu) - CoriolisAddedMass(nu_r)",
-          "return M_inv_ * (tau - CoriolisRigidBody(nu_r) - CoriolisAddedMass(nu_r)"),
+          "CoriolisRigidBody(nu) - CoriolisAddedMass(nu_r) - Damping(nu_r) - g +\n"
+          "                   M_A_ * nu_c_dot);\n}\n\nVector6 VehicleModel::AccelerationFrom",
+          "CoriolisRigidBody(nu_r) - CoriolisAddedMass(nu_r) - Damping(nu_r) - g +\n"
+          "                   M_A_ * nu_c_dot);\n}\n\nVector6 VehicleModel::AccelerationFrom"),
     Fault("Munk moment not dropped when asked", "src/model/vehicle_model.cc",
           "f.tail<3>() -= nu.head<3>().cross(ab.head<3>());",
           "f.tail<3>() += 0.0 * nu.head<3>().cross(ab.head<3>());"),
@@ -158,14 +164,16 @@ FAULTS = [
           "[](double t, const ThrustStep& s) { return t + 0.02 < s.t; });"),
     # --- sim ---------------------------------------------------------------------------------
     Fault("RK4: weights 1-2-2-1 changed", "src/sim/plant_step.cc",
-          "(h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)", "(h / 6.0) * (k1 + 2.0 * k2 + k3 + 2.0 * k4)"),
+          "return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);",
+          "return x + (h / 6.0) * (k1 + 2.0 * k2 + k3 + 2.0 * k4);"),
     Fault("RK4: last stage at half a step", "src/sim/plant_step.cc",
           "x + h * k3, ShiftedEulerTrig(c, angles, h * k3.segment<3>(3))",
           "x + (0.5 * h) * k3, ShiftedEulerTrig(c, angles, (0.5 * h) * k3.segment<3>(3))"),
     Fault("simulator: one step too few", "src/sim/simulator.cc",
           "num_steps_ = static_cast<long>(steps);", "num_steps_ = static_cast<long>(steps) - 1;"),
     Fault("simulator: pitch limit not checked", "src/sim/simulator.cc",
-          "if (std::abs(x(4)) > config_.max_pitch) {", "if (std::abs(x(4)) > 10.0) {"),
+          "if (check_pitch_ && std::abs(x(4)) > config_.max_pitch) {",
+          "if (check_pitch_ && std::abs(x(4)) > 10.0) {"),
     Fault("metrics: the final state's control counted", "src/sim/metrics.cc",
           "const size_t applied = last == LastSample::kApplied ? n : n - 1;",
           "const size_t applied = n;"),
@@ -178,6 +186,50 @@ FAULTS = [
     Fault("metrics: RMS over n - 1 samples", "src/sim/metrics.cc",
           "(sum_sq / static_cast<double>(counted)).cwiseSqrt()",
           "(sum_sq / static_cast<double>(counted - 1)).cwiseSqrt()"),
+    # --- added with the code since the first list: the quaternion plant, the sensors, the
+    # thruster dynamics, the reconfiguring controller ------------------------------------------
+    Fault("quaternion RK4: weights 1-2-2-1 changed", "src/sim/plant_step.cc",
+          "Vector13 next = x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);",
+          "Vector13 next = x + (h / 6.0) * (k1 + 2.0 * k2 + k3 + 2.0 * k4);"),
+    Fault("quaternion plant: position rate R^T v", "src/sim/plant_step.cc",
+          "dx.head<3>() = R * nu.head<3>();", "dx.head<3>() = R.transpose() * nu.head<3>();"),
+    Fault("quaternion plant: current's body-rotation sign", "src/model/vehicle_model.cc",
+          "const Vector3 vc_body = R.transpose() * current_ned;\n  Vector6 nu_r = nu;\n"
+          "  nu_r.head<3>() -= vc_body;\n  Vector6 nu_c_dot = Vector6::Zero();\n"
+          "  nu_c_dot.head<3>() = -nu.tail<3>()",
+          "const Vector3 vc_body = R.transpose() * current_ned;\n  Vector6 nu_r = nu;\n"
+          "  nu_r.head<3>() -= vc_body;\n  Vector6 nu_c_dot = Vector6::Zero();\n"
+          "  nu_c_dot.head<3>() = nu.tail<3>()"),
+    Fault("sensors: nu noise with eta's sigma", "src/sim/sensors.cc",
+          "m.nu(i) += config_.nu_sigma(i) * normal_(generator_);",
+          "m.nu(i) += config_.eta_sigma(i) * normal_(generator_);"),
+    Fault("sensors: the delay line returns the newest", "src/sim/sensors.cc",
+          "return taken_ <= config_.delay ? line_[0] : line_[head_];",
+          "return taken_ <= config_.delay ? line_[0] : line_[head_ ? head_ - 1 : line_.size() - 1];"),
+    Fault("sensors: Reset does not reseed", "src/sim/sensors.cc",
+          "  generator_.seed(config_.seed);\n  normal_.reset();",
+          "  if (taken_ == 0) generator_.seed(config_.seed);\n  normal_.reset();"),
+    Fault("thruster lag: mid-step decay over the whole step", "src/actuation/thruster_dynamics.cc",
+          "decay_mid_[k] = std::exp(-0.5 * h / t.time_constant);",
+          "decay_mid_[k] = std::exp(-h / t.time_constant);"),
+    Fault("thruster response: rate-limited phase too long", "src/actuation/thruster_dynamics.cc",
+          "const double s1 = (std::abs(e0) - band) / R;", "const double s1 = std::abs(e0) / R;"),
+    Fault("thruster dead band: negative commands zeroed", "src/actuation/thruster_dynamics.cc",
+          "if (std::abs(u) < dead_band_[i]) return 0.0;", "if (u < dead_band_[i]) return 0.0;"),
+    Fault("reconfiguration: stuck wrench not subtracted", "src/control/reconfiguring_controller.cc",
+          "Allocate(law.tau_c - st.stuck_wrench, &u_r);", "Allocate(law.tau_c, &u_r);"),
+    Fault("reconfiguration: switch at the fault, not when told",
+          "src/control/reconfiguring_controller.cc",
+          "in.t >= plan_[static_cast<size_t>(active_)].planned_at",
+          "in.t >= plan_[static_cast<size_t>(active_)].fault_at"),
+    Fault("reconfiguration: carried integral not masked by the new h_E",
+          "src/control/reconfiguring_controller.cc",
+          "                                .cwiseProduct(next.guidance().h_E()));", ");"),
+    Fault("reconfiguration: transition offset's sign", "src/control/reconfiguring_controller.cc",
+          "offset_(i) = last_u_(st.kept[i]) - u_r(i);", "offset_(i) = u_r(i) - last_u_(st.kept[i]);"),
+    Fault("reconfiguration: integral runs while saturated",
+          "src/control/reconfiguring_controller.cc",
+          "if (!saturated) c.Advance(law, dt);", "c.Advance(law, dt);"),
 ]
 
 
