@@ -61,6 +61,33 @@ TEST(InnerLoopLaw, FeedbackLinearizingIsEquationTwelve) {
   EXPECT_EQ(out.s, in.nu - out.guidance.nu_c);
 }
 
+TEST(InnerLoopLaw, FeedbackLinearizingWrenchIsEquationTwelveWrittenOut) {
+  // eq. (12): tau_c = M (nu_c_dot + K (nu_c - nu)) + C(nu) nu + D(nu) nu + g(eta), with the
+  // gain term written out component by component, at a state where the velocity error
+  // nu_c - nu is of the order of nu itself, so that K (nu_c - nu) dominates the wrench.
+  const auto model = testing::RsmModel();
+  const Vector6 K = V6(8, 7, 6, 5, 4, 3);
+  const Vector6 eta = V6(3.0, -2.0, 5.0, 0.2, -0.15, 1.1);
+  const Vector6 nu = V6(0.6, -0.1, 0.05, 0.08, -0.04, 0.2);
+  const Vector6 nu_c = V6(1.0, 0.15, -0.1, -0.05, 0.1, -0.2);
+  const Vector6 nu_c_dot = V6(0.02, -0.01, 0.03, 0.0, 0.01, -0.02);
+  Vector6 gain_term;
+  for (int i = 0; i < 6; ++i) gain_term(i) = K(i) * (nu_c(i) - nu(i));
+  ASSERT_GT(gain_term.norm(), 50.0 * nu_c_dot.norm());  // the term under test matters
+  const Vector6 expected = model->M() * (nu_c_dot + gain_term) + model->Coriolis(nu) +
+                           model->Damping(nu) + model->Restoring(eta);
+  const Vector6 tau_c = FeedbackLinearizingWrench(*model, eta, nu, nu_c, nu_c_dot, K);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(tau_c(i), expected(i), 1e-12 * (1.0 + std::abs(expected(i)))) << "DOF " << i;
+  }
+  // What eq. (12) is for (paper, after eq. 12): applied to the model of eq. (7), it leaves the
+  // linear closed loop nu_dot = nu_c_dot + K (nu_c - nu), i.e. s_dot = -K s with s = nu - nu_c.
+  const Vector6 nu_dot = model->Acceleration(eta, nu, tau_c, Vector3::Zero());
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(nu_dot(i), nu_c_dot(i) + gain_term(i), 1e-10) << "DOF " << i;
+  }
+}
+
 TEST(InnerLoopLaw, SlidingModeIsTheSaturatedSwitchingTermOnTheActuatedDofs) {
   SlidingModeParams sm;
   sm.gain = V6(1, 2, 3, 4, 5, 6);
