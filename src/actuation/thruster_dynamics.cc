@@ -85,12 +85,6 @@ ThrusterDynamics::ThrusterDynamics(const std::vector<Thruster>& thrusters, doubl
   }
 }
 
-double ThrusterDynamics::Target(int k, double u) const noexcept {
-  const size_t i = static_cast<size_t>(k);
-  if (std::abs(u) < dead_band_[i]) return 0.0;
-  return u < min_[i] ? min_[i] : (u > max_[i] ? max_[i] : u);
-}
-
 void ThrusterDynamics::Step(const ThrustVector& F, const ThrustVector& u, ThrustVector* F_start,
                             ThrustVector* F_mid, ThrustVector* F_end) const noexcept {
   F_start->resize(n_);

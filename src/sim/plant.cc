@@ -94,14 +94,25 @@ void Plant::StepForces(const EulerTrig& c, const ThrustVector& u, double t,
   }
   ThrustVector F_mid, F_end;
   dynamics_.Step(F_, u, F_t, &F_mid, &F_end);
-  ApplyFaults(t, F_t);
-  ApplyFaults(t + 0.5 * h_, &F_mid);
-  ApplyFaults(t + h_, &F_end);
-  F_ = F_end;
-  if (attitude_ == PlantAttitude::kQuaternion) {
-    return StepQuaternion(Wrench(*F_t), Wrench(F_mid), Wrench(F_end), current_ned);
+  if (!faults_.empty()) {
+    ApplyFaults(t, F_t);
+    ApplyFaults(t + 0.5 * h_, &F_mid);
+    ApplyFaults(t + h_, &F_end);
   }
-  x_ = PlantRk4Step(model_, x_, c, Wrench(*F_t), Wrench(F_mid), Wrench(F_end), current_ned, h_);
+  F_ = F_end;
+  // tau = B F (eq. 9) at the start, the middle and the end, in one pass over B's columns (each
+  // sum in Wrench's order: the same bits as three calls).
+  Vector6 tau_start = Vector6::Zero(), tau_mid = Vector6::Zero(), tau_end = Vector6::Zero();
+  const ConfigMatrix& B = model_.B();
+  for (Eigen::Index k = 0; k < F_end.size(); ++k) {
+    tau_start += B.col(k) * (*F_t)(k);
+    tau_mid += B.col(k) * F_mid(k);
+    tau_end += B.col(k) * F_end(k);
+  }
+  if (attitude_ == PlantAttitude::kQuaternion) {
+    return StepQuaternion(tau_start, tau_mid, tau_end, current_ned);
+  }
+  x_ = PlantRk4Step(model_, x_, c, tau_start, tau_mid, tau_end, current_ned, h_);
 }
 
 }  // namespace handy

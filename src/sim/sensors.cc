@@ -29,6 +29,16 @@ Sensors::Sensors(const SensorConfig& config) : config_(config) {
     throw ConfigError("sensors.delay", "expected a whole number of control periods >= 0, got " +
                                            std::to_string(config_.delay));
   }
+  for (int i = 0; i < 6; ++i) {
+    if (config_.eta_sigma(i) != 0.0) {
+      eta_dof_[static_cast<size_t>(eta_noisy_)] = i;
+      eta_sigma_[static_cast<size_t>(eta_noisy_++)] = config_.eta_sigma(i);
+    }
+    if (config_.nu_sigma(i) != 0.0) {
+      nu_dof_[static_cast<size_t>(nu_noisy_)] = i;
+      nu_sigma_[static_cast<size_t>(nu_noisy_++)] = config_.nu_sigma(i);
+    }
+  }
   line_.resize(static_cast<size_t>(config_.delay) + 1);
   Reset();
 }
@@ -44,12 +54,13 @@ const Measurement& Sensors::Measure(const Vector6& eta, const Vector6& nu) noexc
   Measurement& m = line_[head_];
   m.eta = eta;
   m.nu = nu;
-  // Only the DOFs with noise draw a number, in the order x, y, z, phi, theta, psi, u, ..., r.
-  for (int i = 0; i < 6; ++i) {
-    if (config_.eta_sigma(i) != 0.0) m.eta(i) += config_.eta_sigma(i) * normal_(generator_);
+  // Only the DOFs with noise draw a number, in the order x, y, z, phi, theta, psi, u, ..., r
+  // (the lists made by the constructor: no test of the sigmas here).
+  for (size_t j = 0; j < static_cast<size_t>(eta_noisy_); ++j) {
+    m.eta(eta_dof_[j]) += eta_sigma_[j] * normal_(generator_);
   }
-  for (int i = 0; i < 6; ++i) {
-    if (config_.nu_sigma(i) != 0.0) m.nu(i) += config_.nu_sigma(i) * normal_(generator_);
+  for (size_t j = 0; j < static_cast<size_t>(nu_noisy_); ++j) {
+    m.nu(nu_dof_[j]) += nu_sigma_[j] * normal_(generator_);
   }
   head_ = head_ + 1 == line_.size() ? 0 : head_ + 1;
   ++taken_;

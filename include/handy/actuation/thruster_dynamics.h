@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -40,7 +41,11 @@ class ThrusterDynamics {
   double step() const noexcept { return h_; }
 
   /// The target of a command: 0 inside the dead band, else the command clamped to [min, max].
-  double Target(int k, double u) const noexcept;
+  double Target(int k, double u) const noexcept {
+    const size_t i = static_cast<size_t>(k);
+    if (std::abs(u) < dead_band_[i]) return 0.0;
+    return u < min_[i] ? min_[i] : (u > max_[i] ? max_[i] : u);
+  }
 
   /// Forces over one step [t, t + h] from the forces F at t, with the commands u held: at the
   /// start (F, or the target at once for an instant thruster), the middle and the end.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <boost/random/mersenne_twister.hpp>
+#include <array>
 #include <boost/random/normal_distribution.hpp>
 #include <cstdint>
 #include <vector>
@@ -49,6 +50,10 @@ class Sensors {
   SensorConfig config_;
   boost::random::mt19937_64 generator_;
   boost::random::normal_distribution<double> normal_;
+  // The DOFs with noise (sigma != 0) and their sigmas, in the order they draw: eta's, then nu's.
+  std::array<int, 6> eta_dof_{}, nu_dof_{};
+  std::array<double, 6> eta_sigma_{}, nu_sigma_{};
+  int eta_noisy_ = 0, nu_noisy_ = 0;
   std::vector<Measurement> line_;  // ring of delay + 1 measurements
   size_t head_ = 0;                // where the next measurement goes
   long taken_ = 0;                 // measurements taken since Reset
