@@ -4,8 +4,8 @@
 // so a seed gives the same run bit for bit. Measure is noexcept and allocation-free.
 #pragma once
 
-#include <boost/random/mersenne_twister.hpp>
 #include <array>
+#include <boost/random/mersenne_twister.hpp>
 #include <boost/random/normal_distribution.hpp>
 #include <cstdint>
 #include <vector>
