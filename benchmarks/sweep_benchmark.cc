@@ -3,7 +3,9 @@
 // (RunSweepRun: the scenario loaded with the run's overrides, built, simulated, its metrics
 // accumulated; the base and vehicle files parsed once, as RunSweep holds a YamlFileCache),
 // BM_MissionSimulation the same mission's Simulator::Run(nullptr) alone, built once. The ratio
-// of the two, minus 1, is the per-run overhead of a sweep. Pin it to one core (taskset -c 1).
+// of the two, minus 1, is the per-run overhead of a sweep; BM_MissionBuiltAndSimulated builds
+// the mission anew each time (from a scenario loaded once), the overhead without the loading and
+// the metrics. Pin it to one core (taskset -c 1).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -56,6 +58,30 @@ void BM_MissionSimulation(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MissionSimulation)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.5);
+
+// The mission built anew each time, as a sweep run builds it, but from a scenario loaded once:
+// the part of a sweep run's overhead that is not loading nor the metrics.
+void BM_MissionBuiltAndSimulated(benchmark::State& state) {
+  const Scenario scenario = LoadScenario(kBase);
+  for (auto _ : state) {
+    const BuiltScenario b = BuildScenario(scenario);
+    if (b.simulator->Run(nullptr) != SimulationStatus::kFinished) state.SkipWithError("failed");
+    benchmark::DoNotOptimize(b.simulator->state());
+  }
+}
+BENCHMARK(BM_MissionBuiltAndSimulated)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.5);
+
+// The loading alone: the run's scenario with its overrides, the files parsed once.
+void BM_SweepRunLoading(benchmark::State& state) {
+  const Sweep sweep = PaperMissionSweep();
+  const std::vector<SweepRun> runs = ExpandSweep(sweep);
+  const YamlFileCache files;
+  for (auto _ : state) {
+    const Scenario scenario = LoadScenario(sweep.base, runs[0].overrides);
+    benchmark::DoNotOptimize(scenario.controller);
+  }
+}
+BENCHMARK(BM_SweepRunLoading)->Unit(benchmark::kMicrosecond)->MinWarmUpTime(0.5);
 
 }  // namespace
 }  // namespace handy::io
