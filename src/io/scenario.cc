@@ -3,8 +3,13 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <utility>
 
 #include "handy/io/archive.h"
+
+#include "yaml_file_cache.h"
 
 namespace handy::io {
 namespace {
@@ -37,6 +42,37 @@ std::shared_ptr<YamlSource> VehicleSource(const YamlSource& scenario, const std:
   return v;
 }
 
+/// The vehicle file `file` parsed (ParseVehicle, `role`), errors named by `source`. While a
+/// YamlFileCache lives (a sweep, whose every run reads the same vehicle file) the file's tree
+/// is the cache's, so its VehicleSpec is too: parsed once in the cache's period and copied.
+VehicleSpec ParseVehicleFile(const std::string& file, std::shared_ptr<const YamlSource> source,
+                             VehicleRole role) {
+  struct Parsed {
+    std::mutex mutex;
+    uint64_t epoch = 0;
+    std::map<std::pair<std::string, VehicleRole>, VehicleSpec> specs;
+  };
+  static Parsed parsed;
+  const uint64_t epoch = detail::YamlFileCacheEpoch();
+  if (epoch != 0) {
+    std::lock_guard<std::mutex> lock(parsed.mutex);
+    const auto it = parsed.epoch == epoch ? parsed.specs.find({file, role}) : parsed.specs.end();
+    if (it != parsed.specs.end()) return it->second;
+  }
+  YamlReader vr(LoadYamlFile(file), std::move(source));
+  VehicleSpec spec = ParseVehicle(vr, role);
+  spec.file = file;
+  if (epoch != 0) {
+    std::lock_guard<std::mutex> lock(parsed.mutex);
+    if (parsed.epoch != epoch) {  // a new period: what the last one parsed may be stale
+      parsed.specs.clear();
+      parsed.epoch = epoch;
+    }
+    parsed.specs.emplace(std::make_pair(file, role), spec);
+  }
+  return spec;
+}
+
 Scenario Parse(const YAML::Node& root, std::shared_ptr<const YamlSource> source) {
   Scenario s;
   s.source = source;
@@ -61,9 +97,7 @@ void ReadField(YamlReader& r, const std::string& key, VehicleSpec* vehicle,
                                      QuotedText(vn.Scalar()), file,
                                      fs::exists(file) ? "is not a file" : "does not exist"));
     }
-    YamlReader vr(LoadYamlFile(file), VehicleSource(source, file));
-    *vehicle = ParseVehicle(vr);
-    vehicle->file = file;
+    *vehicle = ParseVehicleFile(file, VehicleSource(source, file), VehicleRole::kController);
   } else if (vn.IsMap()) {
     YamlReader vr(vn, VehicleSource(source, source.inlined_vehicle_file), "");
     *vehicle = ParseVehicle(vr);
@@ -96,9 +130,7 @@ void ReadField(YamlReader& r, const std::string& key, std::optional<VehicleSpec>
     }
     source->file = file;
     source->note = " (the plant's vehicle of " + scenario.file + ")";
-    YamlReader vr(LoadYamlFile(file), source);
-    *vehicle = ParseVehicle(vr, VehicleRole::kPlant);
-    (*vehicle)->file = file;
+    *vehicle = ParseVehicleFile(file, source, VehicleRole::kPlant);
   } else if (vn.IsMap() && !scenario.inlined_plant_vehicle_file.empty()) {
     // A vehicle file inlined for an override under plant.vehicle.: errors name that file.
     source->file = scenario.inlined_plant_vehicle_file;

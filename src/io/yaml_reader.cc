@@ -13,6 +13,8 @@
 #include <set>
 #include <sstream>
 
+#include "yaml_file_cache.h"
+
 namespace handy::io {
 namespace {
 
@@ -223,7 +225,8 @@ namespace {
 /// The trees of the files loaded while a YamlFileCache lives (LoadYamlFile).
 struct FileTrees {
   std::mutex mutex;
-  int users = 0;  // YamlFileCache objects alive
+  int users = 0;       // YamlFileCache objects alive
+  uint64_t epoch = 0;  // periods with one alive so far
   std::map<std::string, YAML::Node> trees;
 };
 
@@ -239,13 +242,19 @@ YAML::Node ParseYamlFile(const std::string& path);
 YamlFileCache::YamlFileCache() {
   FileTrees& t = Trees();
   std::lock_guard<std::mutex> lock(t.mutex);
-  ++t.users;
+  if (t.users++ == 0) ++t.epoch;
 }
 
 YamlFileCache::~YamlFileCache() {
   FileTrees& t = Trees();
   std::lock_guard<std::mutex> lock(t.mutex);
   if (--t.users == 0) t.trees.clear();
+}
+
+uint64_t detail::YamlFileCacheEpoch() {
+  FileTrees& t = Trees();
+  std::lock_guard<std::mutex> lock(t.mutex);
+  return t.users > 0 ? t.epoch : 0;
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {

@@ -6,12 +6,14 @@
 #include "handy/io/resolved_scenario.h"
 #include "handy/io/run.h"
 #include "handy/io/scenario.h"
+#include "handy/io/yaml_reader.h"
 #include "testing/cli.h"
 #include "testing/fixtures.h"
 
 namespace handy::io {
 namespace {
 
+using handy::testing::ReadFile;
 using handy::testing::TempDir;
 using handy::testing::WriteFile;
 
@@ -81,6 +83,41 @@ TEST(Scenario, VehicleOverrideInlinesTheVehicleFile) {
   EXPECT_EQ(s.vehicle.params.thrusters[0].max_force, 5.0);
   EXPECT_EQ(s.vehicle.params.added_mass, handy::testing::RsmParams().added_mass);
   EXPECT_EQ(s.vehicle.params.weight, 19.0 * 9.81);  // weight: auto follows the new mass
+}
+
+// While a YamlFileCache lives (a sweep), a vehicle file is parsed once: the scenario's and the
+// plant's vehicle read from it keep the first parse when the file changes, an override under
+// vehicle. still changes its value (the file inlined, parsed as a map), and once the last cache
+// is gone the file is read as it is.
+TEST(Scenario, AVehicleFileIsParsedOnceWhileAYamlFileCacheLives) {
+  TempDir dir;
+  const std::string rsm = ReadFile(kDir + "../vehicles/rsm.yaml");
+  ASSERT_NE(rsm.find("\nmass: "), std::string::npos);
+  WriteFile(dir.path() / "v.yaml", rsm);
+  const std::string file = WriteFile(
+      dir.path() / "s.yaml", "name: s\nvehicle: v.yaml\nplant: {vehicle: v.yaml}\n" +
+                                 ReadFile(kDir + "paper-hp.yaml")
+                                     .substr(ReadFile(kDir + "paper-hp.yaml").find("controller:")));
+  const double mass = LoadScenario(file).vehicle.params.mass;
+  std::string heavier = rsm;
+  heavier.replace(heavier.find("\nmass: "), 7, "\nmass: 2");  // mass 2x.. kg: another vehicle
+  {
+    const YamlFileCache cache;
+    EXPECT_EQ(LoadScenario(file).vehicle.params.mass, mass);
+    WriteFile(dir.path() / "v.yaml", heavier);
+    const Scenario s = LoadScenario(file, {"name=t"});
+    EXPECT_EQ(s.vehicle.params.mass, mass);  // the first parse
+    ASSERT_TRUE(s.plant.vehicle.has_value());
+    EXPECT_EQ(s.plant.vehicle->params.mass, mass);
+    EXPECT_EQ(s.vehicle.file, (dir.path() / "v.yaml").lexically_normal().string());
+    EXPECT_EQ(LoadScenario(file, {"vehicle.mass=19"}).vehicle.params.mass, 19.0);
+    EXPECT_EQ(LoadScenario(file, {"plant.vehicle.mass=18"}).plant.vehicle->params.mass, 18.0);
+  }
+  EXPECT_GT(LoadScenario(file).vehicle.params.mass, mass);  // no cache: the file as it is
+  {
+    const YamlFileCache cache;  // a new period: not the last one's parse
+    EXPECT_GT(LoadScenario(file).plant.vehicle->params.mass, mass);
+  }
 }
 
 TEST(Scenario, ErrorsNameTheFileOrTheOverride) {
