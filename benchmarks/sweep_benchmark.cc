@@ -17,6 +17,7 @@
 #include "handy/io/builder.h"
 #include "handy/io/sweep.h"
 #include "handy/io/yaml_reader.h"
+#include "handy/sim/metrics.h"
 
 namespace handy::io {
 namespace {
@@ -59,6 +60,25 @@ void BM_MissionSimulation(benchmark::State& state) {
 }
 BENCHMARK(BM_MissionSimulation)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.5);
 
+// The same with the metrics accumulated at every step, as a sweep run does (MetricsAccumulator).
+void BM_MissionSimulationWithMetrics(benchmark::State& state) {
+  const BuiltScenario b = BuildScenario(LoadScenario(kBase));
+  Simulator& sim = *b.simulator;
+  Sample s;
+  for (auto _ : state) {
+    sim.Reset();
+    MetricsAccumulator metrics(b.sim.dt, 0.0);
+    SimulationStatus st = SimulationStatus::kRunning;
+    while (st == SimulationStatus::kRunning) {
+      st = sim.Step(&s);
+      metrics.Add(s, true);
+    }
+    if (st != SimulationStatus::kFinished) state.SkipWithError(sim.message().c_str());
+    benchmark::DoNotOptimize(metrics.Result().max_abs_e_x_m);
+  }
+}
+BENCHMARK(BM_MissionSimulationWithMetrics)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.5);
+
 // The mission built anew each time, as a sweep run builds it, but from a scenario loaded once:
 // the part of a sweep run's overhead that is not loading nor the metrics.
 void BM_MissionBuiltAndSimulated(benchmark::State& state) {
@@ -70,6 +90,20 @@ void BM_MissionBuiltAndSimulated(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MissionBuiltAndSimulated)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.5);
+
+// Loaded and built anew each time (the run's overrides, files cached), then Simulator::Run: a
+// sweep run without its metrics.
+void BM_MissionLoadedBuiltAndSimulated(benchmark::State& state) {
+  const Sweep sweep = PaperMissionSweep();
+  const std::vector<SweepRun> runs = ExpandSweep(sweep);
+  const YamlFileCache files;
+  for (auto _ : state) {
+    const BuiltScenario b = BuildScenario(LoadScenario(sweep.base, runs[0].overrides));
+    if (b.simulator->Run(nullptr) != SimulationStatus::kFinished) state.SkipWithError("failed");
+    benchmark::DoNotOptimize(b.simulator->state());
+  }
+}
+BENCHMARK(BM_MissionLoadedBuiltAndSimulated)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.5);
 
 // The loading alone: the run's scenario with its overrides, the files parsed once.
 void BM_SweepRunLoading(benchmark::State& state) {
