@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
-# The sanitizer run of the test suite (part of scripts/test.sh, so CI runs it): the library,
-# the CLI and every test built with clang, AddressSanitizer + UndefinedBehaviorSanitizer +
-# float-cast-overflow (HANDY_SANITIZE=ON), every report fatal; ctest; then the number of
-# sanitizer reports, which must be 0. Benchmarks and the Python module are not built here
-# (the regular build tests them). The fuzz targets are built in the same folder
-# (HANDY_BUILD_FUZZERS=ON) and run by scripts/fuzz.sh.
+# The sanitizer run of the test suite: the library, the CLI and the tests built with clang,
+# AddressSanitizer + UndefinedBehaviorSanitizer + float-cast-overflow (HANDY_SANITIZE=ON), every
+# report fatal; ctest; then the number of sanitizer reports, which must be 0. Benchmarks and the
+# Python module are not built here (the regular build tests them). The fuzz targets are built in
+# the same folder (HANDY_BUILD_FUZZERS=ON) and run by scripts/fuzz.sh.
+#
+# SANITIZE_SCOPE=ci (what scripts/test.sh, and so CI, runs: docs/testing.md, "Sanitizers and
+# fuzzing") builds and runs only the CLI, the tests of tests/io and tests/app (the loaders, the
+# writers, the output folders, the bad-input corpus, the CLI as a program), the no-allocation test
+# (which skips there, with its reason) and the fuzz targets: the whole suite under ASan does not fit
+# CI's budget on 2 cores.
 #
 #   bash scripts/sanitize.sh                  # build-asan/, all tests
+#   SANITIZE_SCOPE=ci bash scripts/sanitize.sh            # the io/app part (CI)
 #   SANITIZE_BUILD_DIR=/tmp/asan bash scripts/sanitize.sh -R scenario   # extra args go to ctest
 #   SANITIZE_BUILD_ONLY=1 bash scripts/sanitize.sh     # configure and build only (scripts/fuzz.sh)
 set -euo pipefail
@@ -16,7 +22,21 @@ cmake -S . -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DHANDY_ASSERTS=ON -DHANDY_SANITIZE=ON -DHANDY_BUILD_FUZZERS=ON \
   -DHANDY_BUILD_BENCHMARKS=OFF -DHANDY_BUILD_PYTHON=OFF >/dev/null
-cmake --build "$BUILD" -j "$(nproc)"
+SCOPE=${SANITIZE_SCOPE:-all}
+TARGETS=()
+SELECT=()
+if [ "$SCOPE" = ci ]; then
+  TESTS=$(ls tests/io/*_test.cc tests/app/*_test.cc tests/system/no_allocation_test.cc |
+    xargs -n1 basename | sed 's/\.cc$//')
+  FUZZERS=$(ls fuzz/*_fuzzer.cc | xargs -n1 basename | sed 's/\.cc$//')
+  # shellcheck disable=SC2206
+  TARGETS=(--target handy_cli $TESTS $FUZZERS)
+  SELECT=(-R "^($(echo $TESTS | tr ' ' '|'))\$")
+elif [ "$SCOPE" != all ]; then
+  echo "sanitize: SANITIZE_SCOPE is 'all' (default) or 'ci', got '$SCOPE'" >&2
+  exit 2
+fi
+cmake --build "$BUILD" -j "$(nproc)" "${TARGETS[@]}"
 [ "${SANITIZE_BUILD_ONLY:-0}" = 1 ] && exit 0
 
 # Every report goes to a file of its own under $BUILD/sanitizer-reports (the CLI runs as a
@@ -27,7 +47,16 @@ mkdir -p "$REPORTS"
 export ASAN_OPTIONS="log_path=$REPORTS/asan:detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export UBSAN_OPTIONS="log_path=$REPORTS/ubsan:print_stacktrace=1:halt_on_error=1"
 status=0
-ctest --test-dir "$BUILD" -j "$(nproc)" --output-on-failure "$@" || status=$?
+# OpenMPI does not free its own allocations at exit (libmpi and the plugins it loads; the frames of
+# an unloaded plugin have no name to suppress): the MPI test (mpirun, handy's ranks) runs without
+# LeakSanitizer, every other check on; then every other test with it. (Extra ctest arguments:
+# one run, as given.)
+if [ $# = 0 ]; then
+  ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+    ctest --test-dir "$BUILD" --output-on-failure -R '^sweep_mpi_test$' || status=$?
+  SELECT+=(-E '^sweep_mpi_test$')
+fi
+ctest --test-dir "$BUILD" -j "$(nproc)" --output-on-failure "${SELECT[@]}" "$@" || status=$?
 
 skips=$(grep -h '\[  SKIPPED \]' "$BUILD/Testing/Temporary/LastTest.log" | grep -v 'test, listed below' |
   sed 's/ (.*//' | sort -u || true)

@@ -6,6 +6,7 @@ PACKAGES=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp
   libfmt-dev libboost-dev libnlopt-cxx-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev pybind11-dev python3-dev
   libopenmpi-dev openmpi-bin
   python3-numpy python3-matplotlib python3-pytest python3-yaml clang-format zlib1g-dev
+  clang libclang-rt-14-dev  # the sanitizer build and libFuzzer (scripts/sanitize.sh, fuzz.sh)
   dpkg-dev file)  # dpkg-dev, file: CPack's dpkg-shlibdeps (tests/package/deb_test.sh)
 missing=()
 for p in "${PACKAGES[@]}"; do
