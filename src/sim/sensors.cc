@@ -50,7 +50,10 @@ void Sensors::Reset() noexcept {
   taken_ = 0;
 }
 
-const Measurement& Sensors::Measure(const Vector6& eta, const Vector6& nu) noexcept {
+// Flattened: the twelve draws inlined into the loops (the ziggurat's registers saved once a
+// measurement instead of once a draw; the same code, the same numbers).
+[[gnu::flatten]] const Measurement& Sensors::Measure(const Vector6& eta,
+                                                     const Vector6& nu) noexcept {
   Measurement& m = line_[head_];
   m.eta = eta;
   m.nu = nu;

@@ -8,7 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "handy/common/error.h"
 #include "testing/allocation_counter.h"
@@ -215,6 +218,74 @@ TEST(ReconfiguringController, CarriesTheIntegralOnTheDofsControlledBeforeAndAfte
                                  : Vector6::Zero();
     EXPECT_EQ(c.active().integral_state(), expected);
     EXPECT_EQ(c.active().guidance().h_E(), Mask({kSurge, kSway}));
+  }
+}
+
+// Anti-windup after the switch, as the nominal controller's (conditional integration): chi of
+// eq. (14b) stays exactly where it is at every step whose commands saturate (the allocation on
+// T1..T3 past the limits, or, with a transition, the offset clamped to them), and advances by
+// dt e otherwise, e = h_E (eta_d - eta_E) of the reduced task (surge and sway by yaw), taken
+// from a controller built on the reduced vehicle. The limits are the median of the largest
+// command of the same steps without limits, so that about half of them saturate.
+TEST(ReconfiguringController, IntegralIsFrozenExactlyWhileSaturatedAfterTheSwitch) {
+  const auto scan = testing::PaperScan();
+  const double dt = 0.01;
+  const int steps = 400;
+  const auto input = [&](int k) {
+    return InputAt(*scan, 60.0 + dt * k, 300 + static_cast<unsigned>(k));
+  };
+  for (double transition : {0.0, 1.0}) {
+    SCOPED_TRACE("transition " + std::to_string(transition));
+    std::vector<double> peaks;
+    {
+      ReconfiguringController free_run(testing::RsmModel(), PaperHp(), {{kT4, 60.0, 0.0}},
+                                       Best(0.0, transition));
+      ControlOutput out;
+      for (int k = 0; k < steps; ++k) {
+        free_run.Step(input(k), dt, &out);
+        peaks.push_back(out.u.head(3).cwiseAbs().maxCoeff());
+      }
+    }
+    std::nth_element(peaks.begin(), peaks.begin() + steps / 2, peaks.end());
+    const double limit = peaks[steps / 2];
+    VehicleParams vp = testing::RsmParams();
+    for (Thruster& t : vp.thrusters) {
+      t.min_force = -limit;
+      t.max_force = limit;
+    }
+    VehicleParams reduced = vp;
+    reduced.thrusters.pop_back();
+    HandyControllerParams p = PaperHp();
+    p.task = Mask({kSurge, kSway});
+    p.freed_rotations = Mask({kYaw});
+    const HandyController reference(std::make_shared<const VehicleModel>(reduced), p);
+    ReconfiguringController c(std::make_shared<const VehicleModel>(vp), PaperHp(),
+                              {{kT4, 60.0, 0.0}}, Best(0.0, transition));
+    ControlOutput out;
+    c.Step(input(0), dt, &out);  // the switch
+    ASSERT_EQ(c.stage(), 1);
+    int saturated = 0, free = 0;
+    for (int k = 1; k < steps; ++k) {
+      const ControlInput in = input(k);
+      const Vector6 before = c.active().integral_state();
+      c.Step(in, dt, &out);
+      const Vector6 after = c.active().integral_state();
+      if (out.saturated) {
+        ++saturated;
+        ASSERT_TRUE(after == before) << "k = " << k << ": chi moved while saturated";
+      } else {
+        ++free;
+        HandyLawOutput law;
+        reference.Law(in, in.Trig(), &law);
+        const Vector6 expected = before + dt * law.guidance.e;
+        ASSERT_LT((after - expected).cwiseAbs().maxCoeff(), 1e-15 * (1.0 + expected.norm()))
+            << "k = " << k;
+      }
+    }
+    std::printf("transition %.1f s, limits %.2f N: %d steps saturated, %d free\n", transition,
+                limit, saturated, free);
+    EXPECT_GT(saturated, 50);  // both branches ran
+    EXPECT_GT(free, 50);
   }
 }
 
