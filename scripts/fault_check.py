@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Deliberate small faults in the core, each of which the test suite must catch.
 
-usage: /usr/bin/python3 scripts/fault_check.py [--only TEXT] [--list] [--scratch DIR]
+usage: /usr/bin/python3 scripts/fault_check.py [--only TEXT ...] [--list] [--scratch DIR]
                                                 [--jobs N] [--table FILE]
 
 Each fault of FAULTS is one exact edit of one source file (a sign, a weight, a mask, a
@@ -231,6 +231,9 @@ FAULTS = [
     Fault("reconfiguration: integral runs while saturated",
           "src/control/reconfiguring_controller.cc",
           "if (!saturated) c.Advance(law, dt);", "c.Advance(law, dt);"),
+    Fault("reconfiguration: the offset's clamp not flagged as saturation",
+          "src/control/reconfiguring_controller.cc",
+          "saturated = saturated || clamped != u;", "saturated = saturated || false;"),
 ]
 
 
@@ -356,7 +359,9 @@ def describe(caught):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--only", help="run the faults whose name contains this text")
+    parser.add_argument("--only", action="append",
+                        help="run the faults whose name contains this text (repeatable: any of "
+                             "them)")
     parser.add_argument("--list", action="store_true",
                         help="check that every fault's text is found, list the faults, exit")
     parser.add_argument("--scratch", default=os.path.join(REPO, "build-fault-check"),
@@ -370,7 +375,7 @@ def main(argv=None):
                         help="stop each fault at the first test program that catches it (the "
                              "fault's own module first): faster, the table shows one catcher")
     args = parser.parse_args(argv)
-    faults = [f for f in FAULTS if not args.only or args.only in f.name]
+    faults = [f for f in FAULTS if not args.only or any(o in f.name for o in args.only)]
     stale = check_texts(faults, REPO)
     if args.list or stale:
         for f in faults:
