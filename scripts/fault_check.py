@@ -407,7 +407,9 @@ def main(argv=None):
 
     rows, missed = [], []
     # Faults in headers last: they rebuild every object that includes them (the slowest).
-    queue = sorted(enumerate(faults, 1), key=lambda nf: nf[1].path.startswith("include/"))
+    # Numbered as in FAULTS (the table's #), also when --only picks some of them.
+    queue = sorted(((FAULTS.index(f) + 1, f) for f in faults),
+                   key=lambda nf: nf[1].path.startswith("include/"))
     for number, fault in queue:
         t0 = time.monotonic()
         path = os.path.join(scratch, fault.path)
@@ -436,7 +438,7 @@ def main(argv=None):
         rows.append((number, module_of(fault.path), fault.name,
                      describe(caught) or "**not caught**"))
         print(f"| {' | '.join(str(c) for c in rows[-1])} |", flush=True)  # the row, as it comes
-        print(f"[{number}/{len(faults)}] {fault.name}: "
+        print(f"[{number}/{len(FAULTS)}] {fault.name}: "
               f"{len(caught)} of {len(tests)} test programs fail "
               f"({time.monotonic() - t0:.0f} s)", flush=True)
     # Leave the scratch build matching the tree.
