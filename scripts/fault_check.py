@@ -278,7 +278,11 @@ def sync(scratch):
         if os.path.exists(dst) and filecmp.cmp(src, dst, shallow=False):
             continue
         os.makedirs(os.path.dirname(dst), exist_ok=True)
-        shutil.copy2(src, dst)
+        # Not copy2: a copy that kept the source's older time could be older than the objects
+        # the scratch build made from the previous version (after a header fault's rebuild, for
+        # one), and ninja would not rebuild them.
+        shutil.copyfile(src, dst)
+        shutil.copymode(src, dst)
     for rel in old - set(files):
         if rel and os.path.exists(os.path.join(scratch, rel)):
             os.remove(os.path.join(scratch, rel))
