@@ -225,14 +225,15 @@ TEST(ReconfiguringController, CarriesTheIntegralOnTheDofsControlledBeforeAndAfte
 // eq. (14b) stays exactly where it is at every step whose commands saturate (the allocation on
 // T1..T3 past the limits, or, with a transition, the offset clamped to them), and advances by
 // dt e otherwise, e = h_E (eta_d - eta_E) of the reduced task (surge and sway by yaw), taken
-// from a controller built on the reduced vehicle. The limits are the median of the largest
+// from a controller built on the reduced vehicle; the commands stay within the limits, and one
+// at a limit flags the step saturated. The limits are the median of the largest
 // command of the same steps without limits, so that about half of them saturate.
 TEST(ReconfiguringController, IntegralIsFrozenExactlyWhileSaturatedAfterTheSwitch) {
   const auto scan = testing::PaperScan();
   const double dt = 0.01;
-  const int steps = 400;
+  const int steps = 400, kBefore = 50;
   const auto input = [&](int k) {
-    return InputAt(*scan, 60.0 + dt * k, 300 + static_cast<unsigned>(k));
+    return InputAt(*scan, 60.0 + dt * k, 400 + static_cast<unsigned>(k));
   };
   for (double transition : {0.0, 1.0}) {
     SCOPED_TRACE("transition " + std::to_string(transition));
@@ -241,9 +242,9 @@ TEST(ReconfiguringController, IntegralIsFrozenExactlyWhileSaturatedAfterTheSwitc
       ReconfiguringController free_run(testing::RsmModel(), PaperHp(), {{kT4, 60.0, 0.0}},
                                        Best(0.0, transition));
       ControlOutput out;
-      for (int k = 0; k < steps; ++k) {
+      for (int k = -kBefore; k < steps; ++k) {
         free_run.Step(input(k), dt, &out);
-        peaks.push_back(out.u.head(3).cwiseAbs().maxCoeff());
+        if (k >= 0) peaks.push_back(out.u.head(3).cwiseAbs().maxCoeff());
       }
     }
     std::nth_element(peaks.begin(), peaks.begin() + steps / 2, peaks.end());
@@ -262,14 +263,23 @@ TEST(ReconfiguringController, IntegralIsFrozenExactlyWhileSaturatedAfterTheSwitc
     ReconfiguringController c(std::make_shared<const VehicleModel>(vp), PaperHp(),
                               {{kT4, 60.0, 0.0}}, Best(0.0, transition));
     ControlOutput out;
-    c.Step(input(0), dt, &out);  // the switch
+    // The nominal controller first, so that the offset starts from the commands it ran.
+    for (int k = -kBefore; k <= 0; ++k) c.Step(input(k), dt, &out);  // the switch at k = 0
     ASSERT_EQ(c.stage(), 1);
-    int saturated = 0, free = 0;
+    int saturated = 0, free = 0, at_limit = 0;
     for (int k = 1; k < steps; ++k) {
       const ControlInput in = input(k);
       const Vector6 before = c.active().integral_state();
       c.Step(in, dt, &out);
       const Vector6 after = c.active().integral_state();
+      // Within the limits, and a command at one of them (held there by the allocation, or the
+      // offset clamped to it) is a saturated step.
+      const double peak = out.u.head(3).cwiseAbs().maxCoeff();
+      ASSERT_LE(peak, limit) << "k = " << k;
+      if (peak == limit) {
+        ++at_limit;
+        ASSERT_TRUE(out.saturated) << "k = " << k << ": a command at its limit, not flagged";
+      }
       if (out.saturated) {
         ++saturated;
         ASSERT_TRUE(after == before) << "k = " << k << ": chi moved while saturated";
@@ -282,10 +292,13 @@ TEST(ReconfiguringController, IntegralIsFrozenExactlyWhileSaturatedAfterTheSwitc
             << "k = " << k;
       }
     }
-    std::printf("transition %.1f s, limits %.2f N: %d steps saturated, %d free\n", transition,
-                limit, saturated, free);
+    std::printf(
+        "transition %.1f s, limits %.2f N: %d steps saturated (%d with a command at a "
+        "limit), %d free\n",
+        transition, limit, saturated, at_limit, free);
     EXPECT_GT(saturated, 50);  // both branches ran
     EXPECT_GT(free, 50);
+    EXPECT_GT(at_limit, 50);
   }
 }
 
