@@ -257,7 +257,8 @@ def module_of(path):
 def ordered(tests, folders, module):
     """The fault's own module's tests first, then the whole-system and paper tests, then the rest
     (with --first, the first failing program ends the fault's run)."""
-    rank = {module: 0, "system": 1, "paper": 2, "control": 3}
+    rank = {"system": 1, "paper": 2, "control": 3}
+    rank[module] = 0  # after the others: in a literal, a control fault's "control" would win
     return sorted(tests, key=lambda t: (rank.get(folders.get(t, ""), 4), t))
 
 
