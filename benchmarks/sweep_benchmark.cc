@@ -71,10 +71,10 @@ void BM_MissionSimulationWithMetrics(benchmark::State& state) {
     SimulationStatus st = SimulationStatus::kRunning;
     while (st == SimulationStatus::kRunning) {
       st = sim.Step(&s);
-      metrics.Add(s, true);
+      metrics.Add(s);
     }
     if (st != SimulationStatus::kFinished) state.SkipWithError(sim.message().c_str());
-    benchmark::DoNotOptimize(metrics.Result().max_abs_e_x_m);
+    benchmark::DoNotOptimize(metrics.Finish().max_abs_e_x_m);
   }
 }
 BENCHMARK(BM_MissionSimulationWithMetrics)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.5);
@@ -98,7 +98,8 @@ void BM_MissionLoadedBuiltAndSimulated(benchmark::State& state) {
   const std::vector<SweepRun> runs = ExpandSweep(sweep);
   const YamlFileCache files;
   for (auto _ : state) {
-    const BuiltScenario b = BuildScenario(LoadScenario(sweep.base, runs[0].overrides));
+    const BuiltScenario b =
+        BuildScenario(LoadScenario(sweep.base, OverrideTexts(runs[0].overrides)));
     if (b.simulator->Run(nullptr) != SimulationStatus::kFinished) state.SkipWithError("failed");
     benchmark::DoNotOptimize(b.simulator->state());
   }
@@ -111,7 +112,7 @@ void BM_SweepRunLoading(benchmark::State& state) {
   const std::vector<SweepRun> runs = ExpandSweep(sweep);
   const YamlFileCache files;
   for (auto _ : state) {
-    const Scenario scenario = LoadScenario(sweep.base, runs[0].overrides);
+    const Scenario scenario = LoadScenario(sweep.base, OverrideTexts(runs[0].overrides));
     benchmark::DoNotOptimize(scenario.controller);
   }
 }
