@@ -36,7 +36,10 @@ std::string ScenarioFileAt(YamlReader& r, const std::string& key, const fs::path
   const fs::path given(r.String(key));
   const std::string file =
       (given.is_absolute() ? given.lexically_normal() : (dir / given).lexically_normal()).string();
-  if (!fs::is_regular_file(file)) throw r.Error(key, "no such scenario file: " + file);
+  // The error_code form: a path too long for the file system is "no such file" (exit 2), not
+  // an escaping filesystem_error.
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw r.Error(key, "no such scenario file: " + file);
   return file;
 }
 

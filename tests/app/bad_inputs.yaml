@@ -1842,3 +1842,19 @@ cases:
             set: {output.max_samples: 100, output.every: 10}
     exit: 2
     message: ["runs[1]", "output.max_samples", "15771 samples in memory"]
+  # A vehicle path longer than a file name may be (found by pipeline_fuzzer: the throwing
+  # std::filesystem::is_regular_file escaped as a filesystem_error, exit 1).
+  - name: vehicle_path_too_long
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "vehicle=vvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvv.yaml"]
+    exit: 2
+    message: ["--set vehicle", "File name too long"]
+  - name: study_base_too_long
+    args: ["compare", "cases/st.yaml", "--no-plots", "--quiet"]
+    files:
+      st.yaml: |
+        name: s
+        base: vvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvv.yaml
+        runs:
+          - label: a
+    exit: 2
+    message: ["cases/st.yaml: base", "no such scenario file"]

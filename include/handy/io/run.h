@@ -6,6 +6,9 @@
 //   RunResult r = RunScenario(s, {});              // throws InputError on bad input
 //   if (!r.finished()) { /* r.message: "t = 12.340 s: w is nan" */ }
 //   WriteRunFolder(r, "out/paper-hp", force);      // timeseries.csv, metrics.json, scenario.yaml
+//
+// handy run itself streams instead (constant memory, output.every, output.max_samples):
+//   RunResult r = RunScenarioToFolder(s, "out/paper-hp", force);  // written when r.finished()
 #pragma once
 
 #include <atomic>
