@@ -15,6 +15,8 @@ option(HANDY_ASSERTS "Keep assertions (Eigen size checks) on in optimised builds
 option(HANDY_REQUIRE_VIEWER "Fail when the viewer page or its browser tests cannot be built (CI)" OFF)
 option(HANDY_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer \
 (plus float-cast-overflow, which -fsanitize=undefined leaves out in GCC); scripts/sanitize.sh" OFF)
+option(HANDY_SANITIZE_UNDEFINED "Build everything with UndefinedBehaviorSanitizer and \
+float-cast-overflow only, no ASan: the fuzz campaigns' fast build (scripts/fuzz.sh)" OFF)
 option(HANDY_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -71,6 +73,13 @@ if(HANDY_SANITIZE)
   add_compile_options(${HANDY_SANITIZER_FLAGS})
   add_link_options(${HANDY_SANITIZER_FLAGS})
   add_compile_definitions(HANDY_SANITIZED=1)
+elseif(HANDY_SANITIZE_UNDEFINED)
+  # Without ASan a fuzz target runs 3 to 5 times as many inputs a second; the campaign's corpus
+  # is then replayed under the ASan build (scripts/fuzz.sh), so memory errors are still checked
+  # on every input that reached new code.
+  set(HANDY_SANITIZER_FLAGS -fsanitize=undefined,float-cast-overflow -fno-sanitize-recover=all)
+  add_compile_options(${HANDY_SANITIZER_FLAGS})
+  add_link_options(${HANDY_SANITIZER_FLAGS})
 endif()
 if(HANDY_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -14,7 +14,9 @@
 #   bash scripts/sanitize.sh                  # build-asan/, all tests
 #   SANITIZE_SCOPE=ci bash scripts/sanitize.sh            # the io/app part (CI)
 #   SANITIZE_BUILD_DIR=/tmp/asan bash scripts/sanitize.sh -R scenario   # extra args go to ctest
-#   SANITIZE_BUILD_ONLY=1 bash scripts/sanitize.sh     # configure and build only (scripts/fuzz.sh)
+#   SANITIZE_BUILD_ONLY=1 bash scripts/sanitize.sh     # configure and build only
+#   SANITIZE_SCOPE=fuzz SANITIZE_BUILD_ONLY=1 bash scripts/sanitize.sh   # the fuzz targets only
+#                                                      # (what scripts/fuzz.sh builds here)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${SANITIZE_BUILD_DIR:-build-asan}
@@ -32,8 +34,12 @@ if [ "$SCOPE" = ci ]; then
   # shellcheck disable=SC2206
   TARGETS=(--target handy_cli $TESTS $FUZZERS)
   SELECT=(-R "^($(echo $TESTS | tr ' ' '|'))\$")
+elif [ "$SCOPE" = fuzz ]; then
+  # shellcheck disable=SC2207
+  TARGETS=(--target $(ls fuzz/*_fuzzer.cc | xargs -n1 basename | sed 's/\.cc$//'))
+  SELECT=(-R '^$')  # no test is built in this scope
 elif [ "$SCOPE" != all ]; then
-  echo "sanitize: SANITIZE_SCOPE is 'all' (default) or 'ci', got '$SCOPE'" >&2
+  echo "sanitize: SANITIZE_SCOPE is 'all' (default), 'ci' or 'fuzz', got '$SCOPE'" >&2
   exit 2
 fi
 cmake --build "$BUILD" -j "$(nproc)" "${TARGETS[@]}"
