@@ -59,7 +59,7 @@ Eigen::MatrixXd TimeseriesTable(const io::RunResult& r, Eigen::Index num_columns
 std::unique_ptr<RunRecord> RunWithoutGil(const io::Scenario& scenario) {
   auto record = std::make_unique<RunRecord>();
   py::gil_scoped_release release;
-  record->result = io::RunScenario(scenario);
+  record->result = io::RunScenarioRows(scenario);  // handy run's rows (output.every)
   record->columns = SplitHeader(io::TimeseriesHeader(record->result));
   record->table =
       TimeseriesTable(record->result, static_cast<Eigen::Index>(record->columns.size()));
@@ -142,8 +142,9 @@ void BindIo(py::module_& m) {
             }
             return series;
           },
-          "dict column name -> float64 array (one value per sample t_0..t_N, SI units, angles in "
-          "rad, saturated as 0/1), the numbers of timeseries.csv.")
+          "dict column name -> float64 array (one value per row of timeseries.csv: the samples "
+          "t_0, t_every, ... and the last, as handy run writes them with output.every; SI "
+          "units, angles in rad, saturated as 0/1), the numbers of timeseries.csv.")
       .def_property_readonly("resolved_yaml",
                              [](const RunRecord& r) { return r.result.resolved_yaml; })
       .def_property_readonly("wall_time_s", [](const RunRecord& r) { return r.result.wall_time_s; })
@@ -166,8 +167,10 @@ void BindIo(py::module_& m) {
         "Loads a scenario file with KEY=VALUE overrides (as `handy run --set`); raises ValueError "
         "with the CLI's message (file or --set, key, what was expected).");
   m.def("run", &RunWithoutGil, py::arg("scenario"),
-        "Simulates a Scenario (without the GIL). Numerical trouble is not an exception: the "
-        "result's status is 'failed' and message says when and what.");
+        "Simulates a Scenario (without the GIL), keeping the rows handy run writes (output.every; "
+        "more rows than output.max_samples is refused before the run, ValueError). Numerical "
+        "trouble is not an exception: the result's status is 'failed' and message says when and "
+        "what.");
   m.def(
       "run_scenario",
       [](const std::string& path, const std::vector<std::string>& overrides,

@@ -307,6 +307,62 @@ def test_failed_run_is_a_status_and_writes_nothing(tmp_path):
     assert all(np.isfinite(a).all() for a in ts.values())
 
 
+@pytest.mark.parametrize("every", [1, 7])
+def test_output_every_gives_the_rows_and_the_file_of_handy_run(tmp_path, every):
+    """timeseries and a written timeseries.csv hold handy run's rows: t_0, t_every, ... and the
+    final state t_N (15770 steps: 15770 = 7 * 2252 + 6, so with every 7 the final row is not a
+    multiple of 7); the metrics count every sample whatever every is."""
+    need_cli()
+    overrides = [f"output.every={every}"]
+    result = handy.run_scenario(PAPER_HP, overrides, out=str(tmp_path / "py"))
+    done = cli("run", PAPER_HP, "--set", overrides[0], "--out", str(tmp_path / "cli"), "--quiet")
+    assert done.returncode == 0, done.stderr
+    written = (tmp_path / "py" / "timeseries.csv").read_bytes()
+    assert written == (tmp_path / "cli" / "timeseries.csv").read_bytes()
+    steps = result.metrics["steps"]
+    assert steps == 15770
+    index = list(range(0, steps + 1, every)) + ([steps] if steps % every else [])
+    t = result.timeseries["t"]
+    assert len(t) == len(index) == -(-steps // every) + 1
+    np.testing.assert_allclose(t, result.dt * np.array(index), atol=1e-9)
+    csv = np.loadtxt(tmp_path / "py" / "timeseries.csv", delimiter=",", skiprows=1)
+    assert csv.shape == (len(index), len(result.columns))
+    for i, column in enumerate(result.columns):
+        np.testing.assert_array_equal(result.timeseries[column], csv[:, i], err_msg=column)
+    # handy.run of the loaded scenario keeps the same rows; write() writes the same file.
+    again = handy.run(handy.load_scenario(PAPER_HP, overrides))
+    np.testing.assert_array_equal(again.timeseries["e_y"], result.timeseries["e_y"])
+    again.write(str(tmp_path / "again"))
+    assert (tmp_path / "again" / "timeseries.csv").read_bytes() == written
+
+
+def test_metrics_do_not_change_with_output_every(paper_runs):
+    every_sample, _, _ = paper_runs
+    decimated = handy.run(handy.load_scenario(PAPER_HP, ["output.every=7"]))
+    assert len(decimated.timeseries["t"]) < len(every_sample.timeseries["t"]) // 6
+    assert {k: v for k, v in decimated.metrics.items() if k not in TIMING_KEYS} == \
+        {k: v for k, v in every_sample.metrics.items() if k not in TIMING_KEYS}
+
+
+def test_output_max_samples_is_refused_before_the_run_with_the_cli_message(tmp_path):
+    """15771 rows with every 1, more than 100: refused (as handy run: no folder); with every 200,
+    ceil(15770 / 200) + 1 = 80 rows fit in 100 and the run goes (the limit is on the rows kept,
+    not on the steps)."""
+    overrides = ["output.max_samples=100"]
+    with pytest.raises(ValueError, match=r"output\.max_samples: the run would write 15771 rows"):
+        handy.run(handy.load_scenario(PAPER_HP, overrides))
+    out = tmp_path / "refused"
+    with pytest.raises(ValueError) as error:
+        handy.run_scenario(PAPER_HP, overrides, out=str(out))
+    assert not out.exists()
+    if os.access(CLI, os.X_OK):
+        done = cli("run", PAPER_HP, "--set", overrides[0], "--out", str(tmp_path / "cli"))
+        assert done.returncode == 2 and not (tmp_path / "cli").exists()
+        assert done.stderr.strip() == f"handy: error: {error.value}"
+    fits = handy.run(handy.load_scenario(PAPER_HP, overrides + ["output.every=200"]))
+    assert fits.finished and len(fits.timeseries["t"]) == 80
+
+
 def test_runs_in_threads_release_the_gil_and_agree():
     scenario = handy.load_scenario(PAPER_HP, ["simulation.duration=600"])
     serial = handy.run(scenario).metrics

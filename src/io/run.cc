@@ -169,6 +169,40 @@ class TimeseriesWriter final : public SampleSink {
   bool ok_ = true;
 };
 
+/// The samples timeseries.csv gets, kept in memory (RunScenarioRows' sink): samples 0, every,
+/// 2 every, ... and the last one made (t_N of a finished run); the metrics of every sample. Put
+/// does not allocate: `rows` has room for TimeseriesRows(num_steps, every) samples.
+class RowKeeper final : public SampleSink {
+ public:
+  RowKeeper(int every, double dt, double from_s, std::vector<Sample>* rows) noexcept
+      : every_(every), rows_(rows), metrics_(dt, from_s) {}
+
+  void Put(const Sample& s) noexcept override {
+    metrics_.Add(s);  // every sample, whatever is kept
+    if (index_++ % every_ == 0) {
+      rows_->push_back(s);
+      last_pending_ = false;
+    } else {
+      last_ = s;
+      last_pending_ = true;
+    }
+  }
+  /// Appends the last sample made when it is not already kept (a multiple of every).
+  void Finish() {
+    if (last_pending_) rows_->push_back(last_);
+    last_pending_ = false;
+  }
+  const MetricsAccumulator& metrics() const noexcept { return metrics_; }
+
+ private:
+  long every_;
+  std::vector<Sample>* rows_;
+  MetricsAccumulator metrics_;
+  Sample last_;
+  long index_ = 0;
+  bool last_pending_ = false;
+};
+
 /// The run's result once it ran: status, message, the switches, timings, steps.
 void Conclude(const Simulator& sim, const Controller* controller, double wall_time_s,
               SimulationStatus status, RunResult* r) {
@@ -244,6 +278,28 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   r.metrics = ComputeMetrics(r.samples, r.dt, scenario.simulation.metrics_from,
                              r.finished() ? LastSample::kFinalState : LastSample::kApplied);
   Finalize(sim, &r);
+  return r;
+}
+
+RunResult RunScenarioRows(const Scenario& scenario, const RunOptions& options) {
+  BuiltScenario b = BuildScenario(scenario);
+  Simulator& sim = *b.simulator;
+  CheckRunSize(scenario, b, /*samples_in_memory=*/false);  // the rows are what is held
+  RunResult r = Describe(scenario, b, options);
+  r.samples.reserve(static_cast<size_t>(TimeseriesRows(sim.num_steps(), r.every)));
+  RowKeeper keeper(r.every, r.dt, scenario.simulation.metrics_from, &r.samples);
+  ProgressData pd{&options, sim.duration()};
+  const auto start = std::chrono::steady_clock::now();
+  const SimulationStatus status = sim.Run(
+      keeper, options.progress || TestPauseSet("run") ? ProgressThunk : nullptr, &pd, options.stop);
+  keeper.Finish();
+  Conclude(sim, b.controller.get(),
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), status,
+           &r);
+  r.metrics =
+      keeper.metrics().Finish(r.finished() ? LastSample::kFinalState : LastSample::kApplied);
+  Finalize(sim, &r);
+  r.every = 1;  // the samples are the rows: WriteRunFolder writes each of them
   return r;
 }
 

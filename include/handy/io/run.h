@@ -66,7 +66,8 @@ struct RunResult {
   /// timeseries.csv holds samples 0, every, 2 every, ... and the last (output.every).
   int every = 1;
   std::vector<Sample> samples;  ///< t_0 .. t_N (a failed run: up to the failing step); empty
-                                ///< after RunScenarioToFolder, which keeps none
+                                ///< after RunScenarioToFolder, which keeps none; the rows of
+                                ///< timeseries.csv only after RunScenarioRows
   Metrics metrics;              ///< steps and sim_time_s are the simulator's
   double wall_time_s = 0.0;     ///< [s] simulation only
   double steps_per_second = 0.0;
@@ -89,6 +90,15 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options = {});
 /// (I/O).
 RunResult RunScenarioToFolder(const Scenario& scenario, const std::filesystem::path& dir,
                               bool force, const RunOptions& options = {});
+
+/// handy run's rows kept in memory instead of written (the Python module's run and run_scenario):
+/// refuses as RunScenarioToFolder does (CheckRunSize: more rows than output.max_samples) before it
+/// runs, then runs with `samples` holding only the samples handy run writes (t_0, t_every,
+/// t_2every, ... and the last one, t_N of a finished run; a failed run's last sample), in memory
+/// that grows with the rows, and the metrics of every sample (RunScenario's, whatever
+/// output.every is). `every` is 1 in the result: its samples are the rows, so WriteRunFolder
+/// writes handy run's timeseries.csv byte for byte. Throws InputError like RunScenario.
+RunResult RunScenarioRows(const Scenario& scenario, const RunOptions& options = {});
 
 /// The rows of timeseries.csv of a run of `num_steps` steps written every `every`-th sample:
 /// t_0, t_every, ... and t_N, ceil(num_steps / every) + 1.
