@@ -32,14 +32,21 @@ std::string FolderNameAt(YamlReader& r, const std::string& key, const std::strin
   return name;
 }
 
+std::optional<std::string> WhyNotAFile(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return std::nullopt;
+  std::error_code exists_ec;
+  if (fs::exists(path, exists_ec)) return "is not a file";
+  if (exists_ec) return "cannot be read (" + exists_ec.message() + ")";
+  return "does not exist";
+}
+
 std::string ScenarioFileAt(YamlReader& r, const std::string& key, const fs::path& dir) {
   const fs::path given(r.String(key));
   const std::string file =
       (given.is_absolute() ? given.lexically_normal() : (dir / given).lexically_normal()).string();
-  // The error_code form: a path too long for the file system is "no such file" (exit 2), not
-  // an escaping filesystem_error.
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw r.Error(key, "no such scenario file: " + file);
+  // A path too long for the file system is "no such file" too (exit 2).
+  if (WhyNotAFile(file)) throw r.Error(key, "no such scenario file: " + file);
   return file;
 }
 

@@ -1,5 +1,6 @@
-// Pieces shared by the writers of output folders (handy run, compare, sweep) and by the
-// readers of `set:` maps (study and sweep files). Private to the io module.
+// Pieces shared by the writers of output folders (handy run, compare, sweep), by the readers
+// of `set:` maps (study and sweep files) and by the readers of the paths those files and the
+// scenarios give (WhyNotAFile). Private to the io module.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -29,8 +30,16 @@ YamlReader OpenBatchFile(const std::string& path);
 /// The text at `key`, which must be a folder name (IsFolderName); the error calls it `noun`.
 std::string FolderNameAt(YamlReader& r, const std::string& key, const std::string& noun);
 
+/// Why `path` is not a regular file: "does not exist", "is not a file" (it exists: a folder,
+/// ...) or "cannot be read (<the system's reason>)" (e.g. "File name too long"); nothing when it
+/// is one. By the error_code overloads, which never throw: a path read from a file may be
+/// anything (a multi-line text, longer than a file name may be), an input error (exit 2), not an
+/// escaping std::filesystem::filesystem_error. The one check of the scenario's vehicle paths
+/// (src/io/scenario.cc) and of ScenarioFileAt.
+std::optional<std::string> WhyNotAFile(const std::string& path);
+
 /// The scenario file at `key`: relative to `dir` (the folder of the file being read) unless
-/// absolute, normalised; an error at `key` when no such file exists.
+/// absolute, normalised; an error at `key` when it is not a regular file (WhyNotAFile).
 std::string ScenarioFileAt(YamlReader& r, const std::string& key, const std::filesystem::path& dir);
 
 /// Key of a KEY=VALUE override.

@@ -9,6 +9,7 @@
 
 #include "handy/io/archive.h"
 
+#include "batch_common.h"
 #include "yaml_file_cache.h"
 
 namespace handy::io {
@@ -16,18 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A path from the file may be anything (a multi-line text, 300 characters): the error_code
-// overloads, which do not throw (a name too long is an input error, not a filesystem_error).
-bool IsFile(const std::string& path) {
-  std::error_code ec;
-  return fs::is_regular_file(path, ec);
-}
-
-std::string NotAFile(const std::string& path) {
-  std::error_code ec;
-  if (fs::exists(path, ec)) return "is not a file";
-  return ec ? "cannot be read (" + ec.message() + ")" : "does not exist";
-}
+using detail::WhyNotAFile;  // a path from the file may be anything: never throws
 
 /// True when `key` is under `prefix` ("vehicle" or "plant.vehicle": `vehicle.mass`,
 /// `vehicle[...]`).
@@ -104,10 +94,10 @@ void ReadField(YamlReader& r, const std::string& key, VehicleSpec* vehicle,
   const YAML::Node vn = r.Get(key);
   if (vn.IsScalar()) {
     const std::string file = RelativeTo(source.file, vn.Scalar());
-    if (!IsFile(file)) {
+    if (const auto why = WhyNotAFile(file)) {
       throw r.Error(key, fmt::format("expected a vehicle file (path relative to the scenario), "
                                      "got {}: {} {}",
-                                     QuotedText(vn.Scalar()), file, NotAFile(file)));
+                                     QuotedText(vn.Scalar()), file, *why));
     }
     *vehicle = ParseVehicleFile(file, VehicleSource(source, file), VehicleRole::kController);
   } else if (vn.IsMap()) {
@@ -134,10 +124,10 @@ void ReadField(YamlReader& r, const std::string& key, std::optional<VehicleSpec>
   source->overrides = scenario.overrides;
   if (vn.IsScalar()) {
     const std::string file = RelativeTo(scenario.file, vn.Scalar());
-    if (!IsFile(file)) {
+    if (const auto why = WhyNotAFile(file)) {
       throw r.Error(key, fmt::format("expected a vehicle file (path relative to the scenario), "
                                      "got {}: {} {}",
-                                     QuotedText(vn.Scalar()), file, NotAFile(file)));
+                                     QuotedText(vn.Scalar()), file, *why));
     }
     source->file = file;
     source->note = " (the plant's vehicle of " + scenario.file + ")";
@@ -191,10 +181,10 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     for (const Override& o : overrides) {
       if (!IsOverrideUnder(o.key, prefix)) continue;
       *inlined = RelativeTo(path, vehicle.Scalar());
-      if (!IsFile(*inlined)) {
+      if (const auto why = WhyNotAFile(*inlined)) {
         throw InputError(path, prefix,
                          fmt::format("expected a vehicle file, got {}: {} {}",
-                                     QuotedText(vehicle.Scalar()), *inlined, NotAFile(*inlined)));
+                                     QuotedText(vehicle.Scalar()), *inlined, *why));
       }
       parent["vehicle"] = LoadYamlFile(*inlined);
       return;

@@ -1858,3 +1858,19 @@ cases:
           - label: a
     exit: 2
     message: ["cases/st.yaml: base", "no such scenario file"]
+  # A path that names a folder (detail::WhyNotAFile, src/io/batch_common.h), where the minor_
+  # cases above do not try one: the plant's vehicle, a study's base.
+  - name: plant_vehicle_is_a_folder
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "plant.vehicle=../vehicles"]
+    exit: 2
+    message: ["--set plant.vehicle", "vehicles is not a file"]
+  - name: study_base_is_a_folder
+    args: ["compare", "cases/st.yaml", "--no-plots", "--quiet"]
+    files:
+      st.yaml: |
+        name: s
+        base: ../scenarios
+        runs:
+          - label: a
+    exit: 2
+    message: ["cases/st.yaml: base", "no such scenario file"]
