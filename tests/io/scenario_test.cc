@@ -120,6 +120,52 @@ TEST(Scenario, AVehicleFileIsParsedOnceWhileAYamlFileCacheLives) {
   }
 }
 
+// The cache of parsed vehicle files is keyed by the file and its role (ParseVehicle's
+// VehicleRole): a plant's thrusters may be any layout, a controller's must actuate a DOF
+// independently (ValidateVehicleParams). Here every RSM thruster pushes along (1, 1, 1): the
+// file read as the plant's vehicle is accepted (and cached), then the same file read as the
+// controller's vehicle in the same period is still refused, as without a cache, before and
+// after, and the plant's parse is still the cache's.
+TEST(Scenario, TheVehicleCacheKeepsThePlantsAndTheControllersParseApart) {
+  TempDir dir;
+  std::string text = ReadFile(kDir + "../vehicles/rsm.yaml");
+  for (const std::string from : {"direction: [1, 0, 0]", "direction: [0, 0, 1]"}) {
+    for (size_t at = text.find(from); at != std::string::npos; at = text.find(from))
+      text.replace(at, from.size(), "direction: [1, 1, 1]");
+  }
+  const std::string tilted = WriteFile(dir.path() / "tilted.yaml", text);
+  const std::string hp = kDir + "paper-hp.yaml";
+  const auto controller_error = [&] {
+    try {
+      LoadScenario(hp, {"vehicle=" + tilted});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted as the controller's vehicle");
+  };
+  const std::string refused = controller_error();  // no cache
+  ASSERT_NE(refused.find("thrusters: the thrusters actuate no DOF independently"),
+            std::string::npos)
+      << refused;
+  {
+    const YamlFileCache cache;
+    const Scenario plant = LoadScenario(hp, {"plant.vehicle=" + tilted});
+    ASSERT_TRUE(plant.plant.vehicle.has_value());
+    EXPECT_EQ(plant.plant.vehicle->file, tilted);
+    EXPECT_EQ(controller_error(), refused);  // not the plant's parse
+    // The cache is used: the file changed on disk, the plant's parse is still the first one.
+    WriteFile(dir.path() / "tilted.yaml", ReadFile(kDir + "../vehicles/rsm.yaml"));
+    const Scenario again = LoadScenario(hp, {"plant.vehicle=" + tilted});
+    EXPECT_EQ(again.plant.vehicle->params.thrusters[0].direction,
+              plant.plant.vehicle->params.thrusters[0].direction);
+    EXPECT_EQ(again.plant.vehicle->params.thrusters[0].direction.x(),
+              again.plant.vehicle->params.thrusters[0].direction.z());
+    WriteFile(dir.path() / "tilted.yaml", text);
+    EXPECT_EQ(controller_error(), refused);
+  }
+  EXPECT_EQ(controller_error(), refused);
+}
+
 TEST(Scenario, ErrorsNameTheFileOrTheOverride) {
   const std::string hp = kDir + "paper-hp.yaml";
   EXPECT_EQ(ErrorOf(hp, {"controller.foo=1"}),
