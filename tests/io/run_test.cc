@@ -3,6 +3,8 @@
 // streamed run folder of handy run (RunScenarioToFolder): byte for byte the in-memory one with
 // output.every 1, rows 0, N, 2N, ... and the last with output.every N, metrics that do not
 // depend on N, output.max_samples refusing a run before it starts, a failed run leaving nothing.
+// The rows kept in memory (RunScenarioRows, the Python module's run): the streamed rows, with
+// the metrics of every sample, refused by output.max_samples as the streamed run.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -282,6 +284,68 @@ TEST(StreamedRunFolder, AFailedRunWritesNothing) {
   EXPECT_FALSE(r.finished());
   EXPECT_FALSE(r.message.empty());
   EXPECT_TRUE(fs::is_empty(dir.path()));  // neither the folder nor its staging folder
+}
+
+// With every 1 and 7, on the scenarios with every optional column: the rows RunScenarioRows
+// keeps, written by WriteRunFolder, are the streamed timeseries.csv byte for byte, and its
+// metrics are the streamed and the in-memory run's to the last bit.
+TEST(RowsInMemory, AreTheStreamedRowsWithTheMetricsOfEverySample) {
+  for (const Streamed& c : kStreamed) {
+    for (const int every : {1, 7}) {
+      std::vector<std::string> overrides = c.overrides;
+      overrides.push_back("output.every=" + std::to_string(every));
+      const Scenario s = LoadScenario(ScenarioFile(c.scenario), overrides);
+      TempDir dir;
+      const RunResult streamed = RunScenarioToFolder(s, dir.path() / "streamed", false);
+      const RunResult rows = RunScenarioRows(s);
+      ASSERT_TRUE(rows.finished()) << rows.message;
+      EXPECT_EQ(rows.every, 1);  // the samples are the rows
+      EXPECT_EQ(static_cast<long>(rows.samples.size()), TimeseriesRows(rows.metrics.steps, every))
+          << c.scenario;
+      EXPECT_EQ(rows.samples.back().t, rows.metrics.sim_time_s);  // t_N, the final state
+      WriteRunFolder(rows, dir.path() / "rows", false);
+      EXPECT_TRUE(ReadFile(dir.path() / "rows" / "timeseries.csv") ==
+                  ReadFile(dir.path() / "streamed" / "timeseries.csv"))
+          << c.scenario << " every " << every << ": the rows differ";
+      EXPECT_EQ(MetricsOf(dir.path() / "rows"), MetricsOf(dir.path() / "streamed")) << c.scenario;
+      const RunResult memory = RunScenario(s);
+      for (const MetricField& f : kMetricFields)
+        EXPECT_EQ(f.Value(rows.metrics), f.Value(memory.metrics)) << c.scenario << " " << f.key;
+    }
+  }
+}
+
+// A failed run keeps the samples 0, 7, 14, ... and its last one (the step that failed), the
+// in-memory run's, with its metrics; more rows than output.max_samples is refused before the
+// run, as the streamed run refuses it.
+TEST(RowsInMemory, AFailedRunKeepsItsLastSampleAndMaxSamplesRefusesBeforeTheRun) {
+  const Scenario noh = LoadScenario(ScenarioFile("paper-noh"), {"output.every=7"});
+  const RunResult memory = RunScenario(noh);
+  const RunResult rows = RunScenarioRows(noh);
+  ASSERT_FALSE(rows.finished());
+  EXPECT_EQ(rows.message, memory.message);
+  std::vector<size_t> kept;
+  for (size_t k = 0; k < memory.samples.size(); k += 7) kept.push_back(k);
+  if (kept.back() + 1 != memory.samples.size()) kept.push_back(memory.samples.size() - 1);
+  ASSERT_EQ(rows.samples.size(), kept.size());
+  for (size_t j = 0; j < kept.size(); ++j) {
+    ASSERT_EQ(rows.samples[j].t, memory.samples[kept[j]].t) << j;
+    ASSERT_EQ(rows.samples[j].eta, memory.samples[kept[j]].eta) << j;
+  }
+  for (const MetricField& f : kMetricFields)
+    EXPECT_EQ(f.Value(rows.metrics), f.Value(memory.metrics)) << f.key;
+
+  const std::string hp = ScenarioFile("paper-hp");
+  try {  // 100 steps: 101 rows over 100
+    RunScenarioRows(LoadScenario(hp, {"simulation.duration=1", "output.max_samples=100"}));
+    ADD_FAILURE() << "101 rows over a limit of 100 were not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "output.max_samples");
+    EXPECT_NE(e.message().find("the run would write 101 rows"), std::string::npos) << e.what();
+  }
+  const RunResult fits = RunScenarioRows(
+      LoadScenario(hp, {"simulation.duration=1", "output.max_samples=100", "output.every=2"}));
+  EXPECT_EQ(fits.samples.size(), 51u);  // 0, 2, ..., 100
 }
 
 }  // namespace
