@@ -131,11 +131,14 @@ SimulationStatus Simulator::Check(double t) noexcept {
     return SimulationStatus::kSingularAttitude;
   }
   const double pos = x.head<3>().norm();
-  Eigen::Index fastest = 0;
-  const double vel = x.tail<6>().cwiseAbs().maxCoeff(&fastest);
-  if (pos > config_.max_position || vel > config_.max_velocity) {
+  // Some |nu_i| above the bound is the peak above it (the state is finite here); the peak's
+  // index is looked for only then, for the message.
+  const bool too_fast = (x.tail<6>().array().abs() > config_.max_velocity).any();
+  if (pos > config_.max_position || too_fast) {
     char buf[192];
-    if (vel > config_.max_velocity) {
+    if (too_fast) {
+      Eigen::Index fastest = 0;
+      x.tail<6>().cwiseAbs().maxCoeff(&fastest);
       std::snprintf(buf, sizeof buf,
                     "t = %.3f s: the state diverged (%s = %.3g, above the "
                     "bound %.3g)",
@@ -152,19 +155,15 @@ SimulationStatus Simulator::Check(double t) noexcept {
   return SimulationStatus::kRunning;
 }
 
-inline bool Simulator::Control(const EulerTrig& c, Sample* s, double dt) noexcept {
-  ControlInput in;
-  in.t = t_;
-  in.ref = s->ref;
+inline bool Simulator::Control(const EulerTrig& c, ControlInput* in, Sample* s,
+                               double dt) noexcept {
   if (sensing_) {  // the controller gets the measurement, delayed
     measured_ = sensors_.Measure(s->eta, s->nu);
-    ControlOnMeasurement(controller_, measured_, config_.sensors.delay, c, s->eta, &in, dt,
+    in->trig = nullptr;
+    ControlOnMeasurement(controller_, measured_, config_.sensors.delay, c, s->eta, in, dt,
                          &s->control);
   } else {
-    in.eta = s->eta;
-    in.nu = s->nu;
-    in.trig = &c;  // shared with the logged error and RK4
-    controller_.Step(in, dt, &s->control);
+    controller_.Step(*in, dt, &s->control);
   }
   for (Eigen::Index i = 0; i < s->control.u.size(); ++i) {
     if (!std::isfinite(s->control.u(i))) {
@@ -195,13 +194,16 @@ SimulationStatus Simulator::Step(Sample* s) noexcept {
   s->t = t_;
   s->eta = x.head<6>();
   s->nu = x.tail<6>();
-  s->ref = trajectory_.Evaluate(t_);
   const EulerTrig c(s->eta.tail<3>());  // shared by the logged error, the controller and RK4
+  // The controller's input, the reference evaluated into it (one copy of it less), the trig
+  // shared; the sample's reference is its copy.
+  ControlInput in{t_, s->eta, s->nu, trajectory_.Evaluate(t_), &c};
+  s->ref = in.ref;
   s->eta_E = TrackingPointPose(s->eta, c, tracking_point_);
   s->error = TrackingErrorOf(s->ref, s->eta_E);
   // Sample and hold: the controller runs every control_every steps, over that period.
   if (until_control_ == 0) {
-    if (!Control(c, s, control_dt_)) return SimulationStatus::kNonFinite;
+    if (!Control(c, &in, s, control_dt_)) return SimulationStatus::kNonFinite;
     if (config_.control_every > 1) held_ = s->control;
     until_control_ = config_.control_every;
   } else {

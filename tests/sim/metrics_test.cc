@@ -1,11 +1,17 @@
 // ComputeMetrics on hand-made logs: peaks, RMS, effort with the last control excluded (a
-// finished run) or counted (a failed one), attitudes wrapped.
+// finished run) or counted (a failed one), attitudes wrapped; the thrust's peak and sum of
+// squares, taken in plain loops, equal to Eigen's reductions bit for bit (every thruster count,
+// and on the paper task's log).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "handy/common/angles.h"
 #include "handy/sim/metrics.h"
+#include "testing/fixtures.h"
+#include "testing/paper_task.h"
 
 namespace handy {
 namespace {
@@ -82,6 +88,51 @@ TEST(Metrics, AWindowFromSkipsTheStart) {
   const Metrics all = ComputeMetrics(log, dt, 0.0);
   EXPECT_DOUBLE_EQ(all.max_abs_e_y_m, 0.2);
   EXPECT_DOUBLE_EQ(all.max_thruster_force_N, 3.0);
+}
+
+// Forces over twelve decades with random signs: a sum of their squares in another order than
+// Eigen's differs in its last bits (a changed order fails here, checked).
+ThrustVector RandomForces(Eigen::Index n, std::mt19937_64& gen) {
+  std::uniform_real_distribution<double> decade(-6.0, 6.0), unit(-1.0, 1.0);
+  ThrustVector f(n);
+  for (Eigen::Index k = 0; k < n; ++k) f(k) = unit(gen) * std::pow(10.0, decade(gen));
+  return f;
+}
+
+TEST(Metrics, ThrustPeakAndEffortAreEigensBitForBit) {
+  // One applied sample with dt = 1: the effort is its sum of squares itself.
+  std::mt19937_64 gen(7);
+  for (Eigen::Index n = 1; n <= kMaxThrusters; ++n) {
+    for (int trial = 0; trial < 200; ++trial) {
+      Sample s = MakeSample(0.0, 0, 0, 0, 0, 0, 0, 0);
+      s.force = RandomForces(n, gen);
+      MetricsAccumulator acc(1.0, 0.0);
+      acc.Add(s);
+      const Metrics m = acc.Finish(LastSample::kApplied);
+      ASSERT_EQ(m.thrust_effort_N2s, s.force.squaredNorm()) << n << " thrusters, trial " << trial;
+      ASSERT_EQ(m.max_thruster_force_N, s.force.cwiseAbs().maxCoeff()) << n << " thrusters";
+    }
+  }
+}
+
+TEST(Metrics, PaperTaskThrustEqualsEigensReductions) {
+  // The accumulator on the paper task's log (H_p, 15,770 steps) against the thrust peak and
+  // effort written with Eigen's reductions, as the metrics were computed before: the same bits.
+  const auto model = testing::RsmModel();
+  const testing::ClosedLoopRun run =
+      testing::RunHandy(model, testing::PaperControllerParams(testing::RollCompensation()),
+                        *testing::PaperScan(), testing::PaperStart());
+  ASSERT_EQ(run.status, SimulationStatus::kFinished);
+  const double dt = testing::PaperStart().dt;
+  double peak = 0.0, effort = 0.0;
+  for (size_t i = 0; i + 1 < run.log.size(); ++i) {  // the last sample's control not applied
+    peak = std::max(peak, run.log[i].force.cwiseAbs().maxCoeff());
+    effort += dt * run.log[i].force.squaredNorm();
+  }
+  const Metrics m = ComputeMetrics(run.log, dt);
+  EXPECT_EQ(m.max_thruster_force_N, peak);
+  EXPECT_EQ(m.thrust_effort_N2s, effort);
+  EXPECT_GT(effort, 0.0);
 }
 
 TEST(Metrics, EmptyLogGivesZeros) {

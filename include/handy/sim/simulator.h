@@ -143,9 +143,9 @@ class Simulator {
   const std::string& message() const noexcept { return message_; }
 
  private:
-  /// Samples (through the sensors when sensing) and runs the controller at t_k into
-  /// s->control; false (message set) on a non-finite thrust.
-  bool Control(const EulerTrig& c, Sample* s, double dt) noexcept;
+  /// Samples (through the sensors when sensing: they replace in's state and trig) and runs the
+  /// controller on *in at t_k into s->control; false (message set) on a non-finite thrust.
+  bool Control(const EulerTrig& c, ControlInput* in, Sample* s, double dt) noexcept;
   SimulationStatus Check(double t) noexcept;
   /// Run's loop: put(sample) for each sample kept (only when `keep`).
   template <class Put>
