@@ -133,6 +133,14 @@ TEST(Metrics, PaperTaskThrustEqualsEigensReductions) {
   EXPECT_EQ(m.max_thruster_force_N, peak);
   EXPECT_EQ(m.thrust_effort_N2s, effort);
   EXPECT_GT(effort, 0.0);
+  // Each sample's sum of squares itself (one applied sample, dt = 1): a sum in another order
+  // can round to the same total over the run, not on every sample.
+  for (size_t i = 0; i < run.log.size(); ++i) {
+    MetricsAccumulator one(1.0, 0.0);
+    one.Add(run.log[i]);
+    ASSERT_EQ(one.Finish(LastSample::kApplied).thrust_effort_N2s, run.log[i].force.squaredNorm())
+        << "sample " << i;
+  }
 }
 
 TEST(Metrics, EmptyLogGivesZeros) {

@@ -195,6 +195,28 @@ TEST(NumericalTrouble, DivergingStateStops) {
   EXPECT_NE(sim.message().find("diverged"), std::string::npos) << sim.message();
 }
 
+TEST(NumericalTrouble, EachVelocityAboveItsBoundStopsTheRunNamingIt) {
+  // Every component of nu is checked, and the message names the fastest: the others start
+  // below the bound of 1 (m/s or rad/s), the one at 2 or -2 is above it.
+  const auto model = testing::RsmModel();
+  const auto scan = testing::PaperScan();
+  NanAfter controller(model->num_thrusters(), 1e300);
+  const char* names[6] = {"u", "v", "w", "p", "q", "r"};
+  for (int i = 0; i < 6; ++i) {
+    for (double v : {2.0, -2.0}) {
+      SimulationConfig sc = testing::PaperStart();
+      sc.max_velocity = 1.0;
+      sc.nu0 = Vector6::Constant(0.1);
+      sc.nu0(i) = v;
+      Simulator sim(*model, controller, *scan, sc);
+      EXPECT_EQ(sim.Run(nullptr), SimulationStatus::kDiverged) << names[i] << " = " << v;
+      EXPECT_NE(sim.message().find(std::string("(") + names[i] + " = "), std::string::npos)
+          << sim.message();
+      EXPECT_EQ(sim.step_index(), 1) << names[i];  // stopped after the first step
+    }
+  }
+}
+
 TEST(NumericalTrouble, BadTimeStepIsAConfigError) {
   const auto model = testing::RsmModel();
   const auto scan = testing::PaperScan();
