@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -74,6 +75,36 @@ VehicleSpec ParseVehicleFile(const std::string& file, std::shared_ptr<const Yaml
     parsed.specs.emplace(std::make_pair(file, role), spec);
   }
   return spec;
+}
+
+/// UnsharedTree(LoadYamlFile(path), path): the scenario file's tree with its aliases expanded,
+/// which the overrides then change. While a YamlFileCache lives (a sweep, whose every run loads
+/// the same base with its own overrides) it is made once in the cache's period and each load
+/// gets a clone of it (a tree without aliases clones to one without: YAML::Clone keeps the
+/// sharing there is, and there is none), instead of a clone of the file's tree expanded anew.
+/// Cloned under the lock: yaml-cpp's const traversal of a tree is not safe from two threads.
+YAML::Node UnsharedScenarioTree(const std::string& path) {
+  struct Trees {
+    std::mutex mutex;
+    uint64_t epoch = 0;
+    std::map<std::string, YAML::Node> trees;
+  };
+  static Trees cached;
+  const uint64_t epoch = detail::YamlFileCacheEpoch();
+  if (epoch == 0) return UnsharedTree(LoadYamlFile(path), path);
+  {
+    std::lock_guard<std::mutex> lock(cached.mutex);
+    const auto it = cached.epoch == epoch ? cached.trees.find(path) : cached.trees.end();
+    if (it != cached.trees.end()) return YAML::Clone(it->second);
+  }
+  YAML::Node tree = UnsharedTree(LoadYamlFile(path), path);  // throws before anything is kept
+  std::lock_guard<std::mutex> lock(cached.mutex);
+  if (cached.epoch != epoch) {  // a new period: what the last one kept may be stale
+    cached.trees.clear();
+    cached.epoch = epoch;
+  }
+  if (cached.trees.count(path) == 0) cached.trees.emplace(path, YAML::Clone(tree));
+  return tree;
 }
 
 Scenario Parse(const YAML::Node& root, std::shared_ptr<const YamlSource> source) {
@@ -159,7 +190,6 @@ Scenario ParseScenario(const YAML::Node& root, std::shared_ptr<const YamlSource>
 }
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& override_texts) {
-  YAML::Node root = LoadYamlFile(path);
   auto source = std::make_shared<YamlSource>();
   source->file = path;
   std::vector<Override> overrides;
@@ -168,6 +198,17 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     source->overrides.push_back(overrides.back().key);
     source->override_texts.push_back(text);
   }
+  // Overrides of the scenario's keys only (a sweep's runs, most often): the expanded tree,
+  // kept while a YamlFileCache lives.
+  const bool in_a_vehicle = std::any_of(overrides.begin(), overrides.end(), [](const Override& o) {
+    return IsOverrideUnder(o.key, "vehicle") || IsOverrideUnder(o.key, "plant.vehicle");
+  });
+  if (!overrides.empty() && !in_a_vehicle) {
+    YAML::Node root = UnsharedScenarioTree(path);
+    for (const Override& o : overrides) ApplyOverride(root, o);
+    return Parse(root, source);
+  }
+  YAML::Node root = LoadYamlFile(path);
   // An override inside a vehicle given by path (the scenario's or the plant's): inline the
   // file's map first, so the override has a map to land in (errors on the other keys still
   // name the vehicle file).

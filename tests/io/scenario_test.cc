@@ -2,6 +2,7 @@
 // unknown), errors naming the file or the override, and the resolved scenario.
 #include <gtest/gtest.h>
 
+#include "handy/common/angles.h"
 #include "handy/io/builder.h"
 #include "handy/io/resolved_scenario.h"
 #include "handy/io/run.h"
@@ -164,6 +165,47 @@ TEST(Scenario, TheVehicleCacheKeepsThePlantsAndTheControllersParseApart) {
     EXPECT_EQ(controller_error(), refused);
   }
   EXPECT_EQ(controller_error(), refused);
+}
+
+// While a YamlFileCache lives (a sweep), a scenario loaded with overrides is a clone of its
+// file's tree with the aliases expanded once, by the first such load: every load's overrides
+// land on its own clone (none sees another's), an override of an aliased value still changes the
+// path it names only, and a change of the file is seen in the next period.
+TEST(Scenario, OverridesLandOnTheirOwnTreeWhileAYamlFileCacheLives) {
+  TempDir dir;
+  const auto text = [](int heading) {
+    return "name: alias\nvehicle: " + kDir + "../vehicles/rsm.yaml\n" +
+           "controller: {solution: roll}\ntrajectory: {heading_deg: &h " + std::to_string(heading) +
+           "}\nenvironment: {current: {direction_deg: *h}}\n";
+  };
+  const std::string f = WriteFile(dir.path() / "s.yaml", text(10));
+  const auto heading = [](const Scenario& s) {
+    return Deg(std::get<SeabedScanParams>(s.trajectory).heading);
+  };
+  {
+    const YamlFileCache cache;
+    for (int load = 0; load < 2; ++load) {  // the tree expanded, then its clones
+      const Scenario a = LoadScenario(f, {"trajectory.heading_deg=30"});
+      EXPECT_DOUBLE_EQ(heading(a), 30.0) << load;
+      EXPECT_EQ(a.environment.current.direction_deg, 10.0) << load;  // the alias's own value
+      const Scenario b = LoadScenario(f, {"environment.current.direction_deg=20"});
+      EXPECT_DOUBLE_EQ(heading(b), 10.0) << load;  // not a's override
+      EXPECT_EQ(b.environment.current.direction_deg, 20.0) << load;
+      const Scenario c = LoadScenario(f, {"name=c"});
+      EXPECT_EQ(c.name, "c");
+      EXPECT_DOUBLE_EQ(heading(c), 10.0) << load;
+      EXPECT_EQ(c.environment.current.direction_deg, 10.0) << load;
+      EXPECT_EQ(LoadScenario(f, {"description=d"}).name, "alias") << load;
+    }
+    WriteFile(dir.path() / "s.yaml", text(50));
+    EXPECT_DOUBLE_EQ(heading(LoadScenario(f, {"name=m"})), 10.0);  // the period's tree
+  }
+  EXPECT_DOUBLE_EQ(heading(LoadScenario(f, {"name=m"})), 50.0);  // no cache: the file as it is
+  {
+    const YamlFileCache cache;  // a new period: not the last one's tree
+    EXPECT_DOUBLE_EQ(heading(LoadScenario(f, {"name=m"})), 50.0);
+    EXPECT_DOUBLE_EQ(heading(LoadScenario(f, {"name=n"})), 50.0);
+  }
 }
 
 TEST(Scenario, ErrorsNameTheFileOrTheOverride) {
