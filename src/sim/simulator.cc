@@ -101,9 +101,22 @@ void Simulator::Reset() noexcept {
   controller_.Reset();
 }
 
-SimulationStatus Simulator::Check(double t) noexcept {
+inline SimulationStatus Simulator::Check(double t) noexcept {
   const Vector12& x = plant_.state();
-  if (!x.allFinite()) {  // one vectorised test; the loop only names the culprit
+  // x_i * 0 is 0 for a finite x_i and NaN for inf or NaN: one vectorised sum answers allFinite
+  // (whose per-entry tests cost three times the instructions), the bounds as in Failure.
+  const bool finite = std::isfinite((x * 0.0).sum());
+  if (finite && !(check_pitch_ && std::abs(x(4)) > config_.max_pitch) &&
+      !(x.head<3>().norm() > config_.max_position) &&
+      !(x.tail<6>().array().abs() > config_.max_velocity).any()) {
+    return SimulationStatus::kRunning;
+  }
+  return Failure(t);
+}
+
+SimulationStatus Simulator::Failure(double t) noexcept {
+  const Vector12& x = plant_.state();
+  if (!x.allFinite()) {  // the loop names the culprit
     for (int i = 0; i < 12; ++i) {
       if (!std::isfinite(x(i))) {
         char buf[128];

@@ -146,7 +146,10 @@ class Simulator {
   /// Samples (through the sensors when sensing: they replace in's state and trig) and runs the
   /// controller on *in at t_k into s->control; false (message set) on a non-finite thrust.
   bool Control(const EulerTrig& c, ControlInput* in, Sample* s, double dt) noexcept;
+  /// kRunning, or the status and message of the state's trouble at t (Failure).
   SimulationStatus Check(double t) noexcept;
+  /// The first trouble of the state at t: non-finite, the pitch limit, a bound.
+  [[gnu::cold, gnu::noinline]] SimulationStatus Failure(double t) noexcept;
   /// Run's loop: put(sample) for each sample kept (only when `keep`).
   template <class Put>
   SimulationStatus RunWith(bool keep, Put put, void (*progress)(double, void*), void* progress_data,
