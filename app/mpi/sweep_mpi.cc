@@ -31,6 +31,9 @@ enum Tag : int {
   kDone = 4,     ///< 0 -> worker thread: nothing more
 };
 
+/// How often a worker's thread looks for rank 0's answer while it waits for it.
+constexpr std::chrono::microseconds kAnswerPoll{50};
+
 bool Interrupted(const io::SweepRunOutcome& o) {
   return o.simulated && o.status == SimulationStatus::kInterrupted;
 }
@@ -174,13 +177,27 @@ void MpiSession::Work(const io::Sweep& sweep, const std::vector<io::SweepRun>& r
     std::string row;  // the previous run's row, sent with the next request
     for (;;) {
       uint64_t index = 0;
-      MPI_Status status;
+      MPI_Status status[2];
+      MPI_Request requests[2];  // the request (the row) and its answer
       {
+        // The answer's receive is posted with the request, under one lock: rank 0 answers a
+        // rank's requests in the order they were sent, and MPI matches them in that order.
         std::lock_guard<std::mutex> lock(mpi);
-        MPI_Send(row.data(), static_cast<int>(row.size()), MPI_CHAR, 0, kRequest, MPI_COMM_WORLD);
-        MPI_Recv(&index, 1, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+        MPI_Isend(row.data(), static_cast<int>(row.size()), MPI_CHAR, 0, kRequest, MPI_COMM_WORLD,
+                  &requests[0]);
+        MPI_Irecv(&index, 1, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &requests[1]);
       }
-      if (status.MPI_TAG == kDone) return;
+      // Blocking MPI_Send and MPI_Recv spin (OpenMPI polls its shared-memory and network
+      // transports) until rank 0 has taken the request and answered it: test and sleep instead.
+      for (int done = 0;;) {
+        {
+          std::lock_guard<std::mutex> lock(mpi);
+          MPI_Testall(2, requests, &done, status);
+        }
+        if (done) break;
+        std::this_thread::sleep_for(kAnswerPoll);
+      }
+      if (status[1].MPI_TAG == kDone) return;
       if (index >= runs.size()) {
         std::fprintf(stderr, "handy: error: MPI rank %d was handed run %llu of %zu\n", world_.rank,
                      static_cast<unsigned long long>(index), runs.size());
