@@ -1,8 +1,11 @@
 // The MPI runner of handy sweep (app/sweep_mpi.h), built when CMake finds MPI. Rank 0 is the
 // only one that reads the folder or writes: its main thread answers the other ranks' threads
 // (one run index per request, the row of the previous run riding on the request) while its
-// own `jobs` threads take runs from the same queue. A worker's thread sends its request and
-// waits for the answer under one mutex (MPI_THREAD_SERIALIZED), so answers never cross.
+// own `jobs` threads take runs from the same queue. A worker's thread asks for its next run
+// as it starts one (kAhead), so the answer is there when the run ends and rank 0 can look for
+// requests once a millisecond; it posts each request with the receive of its answer under one
+// mutex (MPI_THREAD_SERIALIZED), so answers never cross. No rank waits in a blocking MPI
+// call, which OpenMPI spins in: it tests and sleeps (docs/configuration.md, "MPI").
 #include <mpi.h>
 
 #include <algorithm>
@@ -26,11 +29,16 @@ namespace {
 
 enum Tag : int {
   kHello = 1,    ///< worker rank -> 0: its thread count (int)
-  kRequest = 2,  ///< worker thread -> 0: the row of its previous run ("" at first / none)
+  kRequest = 2,  ///< worker thread, idle -> 0: the row of its previous run ("" at first / none)
   kWork = 3,     ///< 0 -> worker thread: the index of a run to run (uint64)
-  kDone = 4,     ///< 0 -> worker thread: nothing more
+  kDone = 4,     ///< 0 -> worker thread: nothing more (the answer to kRequest only)
+  kAhead = 5,    ///< worker thread, starting a run -> 0: as kRequest, for the run after it
+  kLater = 6,    ///< 0 -> worker thread: no run ahead (few are left): ask when idle (kRequest)
 };
 
+/// How often rank 0's main thread looks for the other ranks' requests. A thread asks for its
+/// next run as it starts one, so only its first and its last requests wait for this.
+constexpr std::chrono::milliseconds kServePoll{1};
 /// How often a worker's thread looks for rank 0's answer while it waits for it.
 constexpr std::chrono::microseconds kAnswerPoll{50};
 
@@ -97,9 +105,10 @@ int MpiSession::Execute(const io::Sweep& sweep, const std::vector<io::SweepRun>&
   std::mutex queue;
   size_t next = 0;
   bool stopping = false;
-  const auto take = [&]() -> std::optional<size_t> {
+  // The next run, when at least `left` are left.
+  const auto take = [&](size_t left) -> std::optional<size_t> {
     std::lock_guard<std::mutex> lock(queue);
-    if (stopping || (options.stop && options.stop->load()) || next >= todo.size()) return {};
+    if (stopping || (options.stop && options.stop->load()) || todo.size() - next < left) return {};
     return todo[next++];
   };
   const auto finish = [&](size_t i, io::SweepRunOutcome&& o) {
@@ -114,7 +123,7 @@ int MpiSession::Execute(const io::Sweep& sweep, const std::vector<io::SweepRun>&
     for (int j = 0; j < std::max(options.jobs, 1); ++j) {
       try {
         threads.emplace_back([&] {
-          while (const std::optional<size_t> i = take()) {
+          while (const std::optional<size_t> i = take(1)) {
             io::SweepRunOutcome o = io::RunSweepRun(sweep, runs[*i], options);
             if (!Interrupted(o)) finish(*i, std::move(o));
           }
@@ -131,7 +140,7 @@ int MpiSession::Execute(const io::Sweep& sweep, const std::vector<io::SweepRun>&
       MPI_Status status;
       MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
       if (!flag) {
-        std::this_thread::sleep_for(std::chrono::microseconds(100));
+        std::this_thread::sleep_for(kServePoll);
         continue;
       }
       if (status.MPI_TAG == kHello) {
@@ -141,20 +150,26 @@ int MpiSession::Execute(const io::Sweep& sweep, const std::vector<io::SweepRun>&
         ++hellos;
         continue;
       }
+      const bool ahead = status.MPI_TAG == kAhead;
       int length = 0;
       MPI_Get_count(&status, MPI_CHAR, &length);
       row.resize(static_cast<size_t>(length));
-      MPI_Recv(row.data(), length, MPI_CHAR, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD,
+      MPI_Recv(row.data(), length, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
                MPI_STATUS_IGNORE);
       if (!row.empty()) {
         size_t i = 0;
         io::SweepRunOutcome o = io::SweepRowOutcome(sweep, runs, row, &i);
         finish(i, std::move(o));
       }
+      // A run ahead only while every thread can still have one: with fewer left, the idle
+      // threads take them (a run ahead waits for the run before it).
+      const size_t all_threads = threads.size() + static_cast<size_t>(remote_threads);
       uint64_t index = 0;
-      if (const std::optional<size_t> i = take()) {
+      if (const std::optional<size_t> i = take(ahead ? all_threads : 1)) {
         index = *i;
         MPI_Send(&index, 1, MPI_UINT64_T, status.MPI_SOURCE, kWork, MPI_COMM_WORLD);
+      } else if (ahead) {
+        MPI_Send(&index, 1, MPI_UINT64_T, status.MPI_SOURCE, kLater, MPI_COMM_WORLD);
       } else {
         MPI_Send(&index, 1, MPI_UINT64_T, status.MPI_SOURCE, kDone, MPI_COMM_WORLD);
         ++dones;
@@ -174,38 +189,56 @@ void MpiSession::Work(const io::Sweep& sweep, const std::vector<io::SweepRun>& r
                       const io::SweepOptions& options) {
   std::mutex mpi;
   const auto worker = [&] {
-    std::string row;  // the previous run's row, sent with the next request
-    for (;;) {
-      uint64_t index = 0;
+    // A thread's one request in flight: its row (kept until sent) and its answer.
+    std::string sending;
+    uint64_t answer = 0;
+    MPI_Request requests[2];
+    const auto post = [&](Tag tag, std::string& row) {
+      sending.swap(row);
+      row.clear();
+      // The answer's receive is posted with the request, under one lock: rank 0 answers a
+      // rank's requests in the order they were sent, and MPI matches them in that order.
+      std::lock_guard<std::mutex> lock(mpi);
+      MPI_Isend(sending.data(), static_cast<int>(sending.size()), MPI_CHAR, 0, tag, MPI_COMM_WORLD,
+                &requests[0]);
+      MPI_Irecv(&answer, 1, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &requests[1]);
+    };
+    // The answer's tag. Blocking MPI_Send and MPI_Recv spin (OpenMPI polls its shared-memory
+    // and network transports) until rank 0 has taken the request and answered: test and sleep.
+    const auto wait = [&]() -> int {
       MPI_Status status[2];
-      MPI_Request requests[2];  // the request (the row) and its answer
-      {
-        // The answer's receive is posted with the request, under one lock: rank 0 answers a
-        // rank's requests in the order they were sent, and MPI matches them in that order.
-        std::lock_guard<std::mutex> lock(mpi);
-        MPI_Isend(row.data(), static_cast<int>(row.size()), MPI_CHAR, 0, kRequest, MPI_COMM_WORLD,
-                  &requests[0]);
-        MPI_Irecv(&index, 1, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &requests[1]);
-      }
-      // Blocking MPI_Send and MPI_Recv spin (OpenMPI polls its shared-memory and network
-      // transports) until rank 0 has taken the request and answered it: test and sleep instead.
       for (int done = 0;;) {
         {
           std::lock_guard<std::mutex> lock(mpi);
           MPI_Testall(2, requests, &done, status);
         }
-        if (done) break;
+        if (done) return status[1].MPI_TAG;
         std::this_thread::sleep_for(kAnswerPoll);
       }
-      if (status[1].MPI_TAG == kDone) return;
+    };
+    std::string row;  // the previous run's row, sent with the next request
+    std::optional<uint64_t> next;
+    for (;;) {
+      if (!next) {
+        post(kRequest, row);
+        if (wait() == kDone) return;
+        next = answer;
+      }
+      const uint64_t index = *next;
       if (index >= runs.size()) {
         std::fprintf(stderr, "handy: error: MPI rank %d was handed run %llu of %zu\n", world_.rank,
                      static_cast<unsigned long long>(index), runs.size());
         Abort(1);
       }
+      post(kAhead, row);  // the run after this one, answered while this one runs
       const io::SweepRunOutcome o = io::RunSweepRun(sweep, runs[index], options);
       row = Interrupted(o) ? std::string() : io::RunsCsvRow(sweep, runs[index], o);
       io::TestPause("mpi-worker-row");  // tests/app/sweep_mpi_test.cc kills this rank here
+      if (wait() == kWork) {
+        next = answer;
+      } else {
+        next.reset();  // kLater
+      }
     }
   };
   // Every thread counted in the hello asks until it is told done; the hello goes once the
