@@ -6,7 +6,7 @@ file(GLOB HANDY_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuz
 foreach(src ${HANDY_FUZZ_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE handy::core yaml-cpp fmt::fmt)
+  target_link_libraries(${name} PRIVATE handy::core yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
   target_compile_options(${name} PRIVATE ${HANDY_WARNINGS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${name} PRIVATE HANDY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,13 +2,16 @@
 // built and run for at most kMaxSteps steps, and its run folder written (WriteRunFolder into the
 // scratch folder, which is in memory under /dev/shm); a study (`runs:`) or a sweep (`base:`) of
 // at most kMaxRuns runs is validated and run, each run cut to 200 steps by command-line
-// overrides, with one job. Checked: a finished run's timeseries and metrics hold only finite
-// numbers, the streamed run folder (RunScenarioToFolder, handy run's) has the same timeseries and
-// metrics, and every writer succeeds (an exception from one is a bug).
+// overrides, with one job. Checked: a finished run's timeseries rows and metrics values hold only
+// finite numbers (the names in them are free text), the streamed run folder (RunScenarioToFolder,
+// handy run's) has the same timeseries and metrics, and every writer succeeds (an exception from
+// one is a bug).
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -33,11 +36,33 @@ std::string ReadFile(const fuzz::fs::path& p) {
   return s.str();
 }
 
-/// The text has no nan or inf number (CSV cells, JSON values: JSON writes them as null).
-void CheckFinite(const std::string& text, const std::string& what) {
-  for (const char* bad : {"nan", "inf", "null"}) {
-    fuzz::Check(text.find(bad) == std::string::npos,
-                what + " holds '" + bad + "':\n" + text.substr(0, 2000));
+/// Every cell of the CSV's rows (the lines after the header, whose column names are free text:
+/// a thruster may be named "Tinf") is a finite number: none reads nan or inf.
+void CheckCsvFinite(const std::string& text, const std::string& what) {
+  const size_t header_end = text.find('\n');
+  const std::string rows = header_end == std::string::npos ? "" : text.substr(header_end + 1);
+  for (const char* bad : {"nan", "inf"}) {
+    const size_t at = rows.find(bad);
+    if (at == std::string::npos) continue;
+    const auto row = std::count(rows.begin(), rows.begin() + static_cast<long>(at), '\n') + 1;
+    fuzz::Fail(what + " holds '" + bad + "' in row " + std::to_string(row) + ":\n" +
+               text.substr(0, 2000));
+  }
+}
+
+/// Every value of the JSON is finite: no null (what the writer puts for NaN and infinity);
+/// strings (the scenario's name, its description) may hold any text, "inf" included.
+void CheckJsonFinite(const nlohmann::json& j, const std::string& what, const std::string& key,
+                     const std::string& text) {
+  if (j.is_structured()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      CheckJsonFinite(*it, what, j.is_object() ? it.key() : key, text);
+    }
+    return;
+  }
+  if (j.is_null()) fuzz::Fail(what + ": " + key + " is null:\n" + text.substr(0, 2000));
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+    fuzz::Fail(what + ": " + key + " is not finite:\n" + text.substr(0, 2000));
   }
 }
 
@@ -53,8 +78,9 @@ void RunOneScenario(const std::string& path) {
   const fuzz::fs::path out = fuzz::Scratch() / "out" / "run";
   io::WriteRunFolder(r, out, /*force=*/true);
   if (r.finished()) {
-    CheckFinite(ReadFile(out / "timeseries.csv"), "the timeseries of a finished run");
-    CheckFinite(ReadFile(out / "metrics.json"), "metrics.json of a finished run");
+    CheckCsvFinite(ReadFile(out / "timeseries.csv"), "the timeseries of a finished run");
+    const std::string metrics = ReadFile(out / "metrics.json");
+    CheckJsonFinite(nlohmann::json::parse(metrics), "metrics.json of a finished run", "", metrics);
   }
   // handy run's way, the timeseries streamed (output.every, output.max_samples): the same file
   // and metrics as the in-memory run's; a run that does not finish leaves nothing.
