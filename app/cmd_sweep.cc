@@ -80,10 +80,26 @@ void PrintSummary(const io::Sweep& sweep, const std::vector<io::SweepRun>& runs,
   }
 }
 
-/// Threads per process: --jobs, or its default: 2, or 1 per rank under mpirun.
+/// Threads per process: --jobs, or its default: 2, or 1 per rank under mpirun (also for the
+/// one process of `mpirun -n 1` when mpirun bound it to one CPU, as it does by default).
 int Jobs(const SweepCommandOptions& o, const MpiWorld& world) {
   const bool given = o.jobs_option && o.jobs_option->count() > 0;
-  return given ? o.jobs : world.size > 1 ? 1 : 2;
+  if (given) return o.jobs;
+  if (world.size > 1 || (LaunchedByMpirun() && AllowedCpus() == 1)) return 1;
+  return 2;
+}
+
+/// Under mpirun, more threads than this rank's CPUs share them: rank 0 says so (the other
+/// ranks print nothing; they are laid out alike).
+void WarnIfOversubscribed(int jobs) {
+  const int cpus = AllowedCpus();
+  if (!LaunchedByMpirun() || cpus <= 0 || jobs <= cpus) return;
+  std::fprintf(stderr,
+               "handy: warning: --jobs %d threads on the %d CPU%s this rank may use (OpenMPI's "
+               "mpirun binds one or two ranks to a core each by default): they share %s; "
+               "mpirun --map-by slot:PE=%d gives each rank %d cores, or run more ranks with "
+               "--jobs 1\n",
+               jobs, cpus, cpus == 1 ? "" : "s", cpus == 1 ? "it" : "them", jobs, jobs);
 }
 
 /// A rank other than 0 under mpirun: reads the sweep (rank 0 checks it), waits for rank 0 to
@@ -133,6 +149,7 @@ int RunSweepOnRankZero(const SweepCommandOptions& o, MpiSession& mpi) {
 
   io::SweepOptions options;
   options.jobs = Jobs(o, mpi.world());
+  WarnIfOversubscribed(options.jobs);
   options.force = o.force;
   options.resume = !o.resume.empty();
   options.shard = shard;

@@ -7,6 +7,8 @@
 // with more than one process refuses to run.
 #pragma once
 
+#include <sched.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -36,6 +38,24 @@ inline int LaunchedProcesses() noexcept {
     if (const char* v = std::getenv(name)) return std::max(1, std::atoi(v));
   }
   return 1;
+}
+
+/// Whether mpirun (or srun) started this process, as one process or more.
+inline bool LaunchedByMpirun() noexcept {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
+    if (std::getenv(name)) return true;
+  }
+  return false;
+}
+
+/// The CPUs this process may run on (its affinity; mpirun binds each rank to one core by
+/// default when it starts one or two), 0 when unknown.
+inline int AllowedCpus() noexcept {
+#ifdef CPU_COUNT
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return CPU_COUNT(&set);
+#endif
+  return 0;
 }
 
 /// One MPI session of a sweep command: MPI_Init_thread in the constructor (when

@@ -4,7 +4,8 @@
 // rank killed mid-sweep ends the job with the finished rows on disk, and --resume (under
 // mpirun too) completes the outputs. Skipped when handy was built without MPI. mpirun runs
 // as root only when allowed: the tests set OMPI_ALLOW_RUN_AS_ROOT and its confirmation, as
-// OpenMPI documents for containers and CI machines.
+// OpenMPI documents for containers and CI machines. A rank bound to one core (-n 1 too) runs
+// one thread by default, and rank 0 warns once when --jobs asks for more.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -25,6 +26,7 @@ using testing::CliProcess;
 using testing::CliResult;
 using testing::FolderSnapshot;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::ReadFile;
 using testing::SweepOutputsDiffer;
 using testing::TempDir;
@@ -85,6 +87,27 @@ TEST_F(SweepMpi, TwoAndThreeRanksWriteTheOutputsOfTheThreadedSweep) {
   ASSERT_EQ(three.exit_code, 0) << three.err;
   EXPECT_EQ(SweepOutputsDiffer(Out("ref"), Out("three")), "");
   EXPECT_THAT(ReadFile(Out("three") / "summary.json"), HasSubstr("\"jobs\": 6,"));
+}
+
+TEST_F(SweepMpi, ARankBoundToOneCoreRunsOneThreadAndMoreAreWarnedOf) {
+  // `--bind-to core` (OpenMPI's default for one or two ranks) leaves each rank one CPU: the
+  // default is then one thread, even for the one process of -n 1 (2 without mpirun).
+  const CliResult one =
+      Mpirun({"-n", "1", "--bind-to", "core"}, {"sweep", file_, "--out", "out/one", "--no-plots"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_THAT(one.out, HasSubstr("with 1 job "));
+  EXPECT_THAT(one.err, Not(HasSubstr("warning")));
+  EXPECT_EQ(SweepOutputsDiffer(Out("ref"), Out("one")), "");
+  // Two threads asked for on each one-core rank: rank 0 warns, once; the outputs are the same.
+  const CliResult two =
+      Mpirun({"-n", "2", "--bind-to", "core"},
+             {"sweep", file_, "--out", "out/two", "--jobs", "2", "--quiet", "--no-plots"});
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  const std::string warning = "handy: warning: --jobs 2 threads on the 1 CPU this rank may use";
+  EXPECT_THAT(two.err, HasSubstr(warning));
+  EXPECT_EQ(two.err.find(warning), two.err.rfind(warning)) << two.err;
+  EXPECT_EQ(SweepOutputsDiffer(Out("ref"), Out("two")), "");
+  EXPECT_THAT(ReadFile(Out("two") / "summary.json"), HasSubstr("\"jobs\": 4,"));
 }
 
 TEST_F(SweepMpi, BadInputIsRefusedByRankZeroAndNothingIsWritten) {
