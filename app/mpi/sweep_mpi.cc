@@ -39,8 +39,11 @@ enum Tag : int {
 /// How often rank 0's main thread looks for the other ranks' requests. A thread asks for its
 /// next run as it starts one, so only its first and its last requests wait for this.
 constexpr std::chrono::milliseconds kServePoll{1};
-/// How often a worker's thread looks for rank 0's answer while it waits for it.
+/// How often a worker's thread looks for rank 0's answer while it waits for it, after
+/// kTestsBeforeSleeping tests in a row (with 3, the answer to a run ahead was found at once
+/// after every run of the paper mission; with 1, never: 50 to 100 us of sleep a run).
 constexpr std::chrono::microseconds kAnswerPoll{50};
+constexpr int kTestsBeforeSleeping = 4;
 
 bool Interrupted(const io::SweepRunOutcome& o) {
   return o.simulated && o.status == SimulationStatus::kInterrupted;
@@ -205,15 +208,17 @@ void MpiSession::Work(const io::Sweep& sweep, const std::vector<io::SweepRun>& r
     };
     // The answer's tag. Blocking MPI_Send and MPI_Recv spin (OpenMPI polls its shared-memory
     // and network transports) until rank 0 has taken the request and answered: test and sleep.
+    // OpenMPI completes the two requests over several progress calls (tests): the first few
+    // come at once, so that an answer already there (the run ahead) costs no sleep.
     const auto wait = [&]() -> int {
       MPI_Status status[2];
-      for (int done = 0;;) {
+      for (int done = 0, tests = 1;; ++tests) {
         {
           std::lock_guard<std::mutex> lock(mpi);
           MPI_Testall(2, requests, &done, status);
         }
         if (done) return status[1].MPI_TAG;
-        std::this_thread::sleep_for(kAnswerPoll);
+        if (tests >= kTestsBeforeSleeping) std::this_thread::sleep_for(kAnswerPoll);
       }
     };
     std::string row;  // the previous run's row, sent with the next request
