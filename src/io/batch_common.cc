@@ -7,6 +7,7 @@
 #include <cctype>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -89,12 +90,14 @@ std::vector<std::string> SetOverrides(YamlReader& reader, const std::string& key
     throw reader.Expected(key, "a map of dotted keys to values (e.g. controller.solution: yaw)",
                           set);
   }
+  std::set<std::string> seen;  // yaml-cpp keeps both of a repeated key: the strict rule here too
   for (const auto& kv : set) {
     const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
     if (k.empty() || k.find('=') != std::string::npos) {
       throw reader.Error(
           key, "expected dotted keys such as controller.solution, got " + DescribeNode(kv.first));
     }
+    if (!seen.insert(k).second) throw reader.Error(key + "." + k, "duplicate key");
     overrides.push_back(k + "=" + FlowText(kv.second));
   }
   return overrides;

@@ -1117,6 +1117,15 @@ cases:
           - ["label: H_r", "label: H_p"]
     exit: 2
     message: ["cases/st.yaml: runs[1].label", "duplicate label"]
+  - name: study_set_duplicate_key
+    args: ["compare", "cases/st.yaml", "--no-plots", "--quiet"]
+    files:
+      st.yaml:
+        from: studies/paper.yaml
+        replace:
+          - ["set: {controller.solution: roll}", "set: {controller.solution: roll, controller.solution: yaw}"]
+    exit: 2
+    message: ["cases/st.yaml: runs[0].set.controller.solution", "duplicate key"]
   - name: study_label_with_slash
     args: ["compare", "cases/st.yaml", "--no-plots", "--quiet"]
     files:
@@ -1295,6 +1304,15 @@ cases:
           - ["[0.15, 0.25, 0.35]", "[0.15, 0.25, 0.15]"]
     exit: 2
     message: "cases/sw.yaml: grid.trajectory.speed[2]"
+  - name: sweep_set_duplicate_key
+    args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
+    files:
+      sw.yaml:
+        from: studies/sweep-hr-speed-current.yaml
+        replace:
+          - ["set:\n", "set:\n  simulation.metrics_from: 5\n"]
+    exit: 2
+    message: ["cases/sw.yaml: set.simulation.metrics_from", "duplicate key"]
   - name: sweep_grid_key_bad
     args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
     files:
