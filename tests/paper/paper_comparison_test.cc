@@ -40,8 +40,10 @@ TEST(PaperComparison, TheClaimsOfSection5Hold) {
                                                                  {"LOS", {17.7, 23.6, 2.1}},
                                                                  {"SMC", {15.8, 14.6, 0.1}}};
   for (const auto& [label, bound] : bound_mm) {
-    const StudyRunOutcome& o = *std::find_if(r.runs.begin(), r.runs.end(),
-                                             [&](const auto& x) { return x.label == label; });
+    // An init-capture: clang 14 cannot capture a structured binding (C++20 allows it).
+    const StudyRunOutcome& o =
+        *std::find_if(r.runs.begin(), r.runs.end(),
+                      [&wanted = label](const auto& x) { return x.label == wanted; });
     EXPECT_TRUE(o.finished()) << label << ": " << o.message;
     EXPECT_DOUBLE_EQ(m[label].sim_time_s, 157.7) << label;
     EXPECT_LT(1e3 * m[label].max_abs_e_x_m, bound[0]) << label;
