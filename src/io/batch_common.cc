@@ -79,7 +79,21 @@ std::string FlowText(const YAML::Node& value) {
   out.SetMapFormat(YAML::Flow);
   out.SetSeqFormat(YAML::Flow);
   out << value;
-  return out.c_str();
+  std::string text = out.c_str();
+  // The text is read back as a YAML document of its own (ApplyOverride), where a plain scalar
+  // that starts with a document marker ("---" or "..." and a space, or alone) is the marker: the
+  // string "... 0.35" (a value inside a flow list) would come back as null. yaml-cpp's emitter
+  // writes it plain, so quote it: it stays the string it was.
+  const auto marker = [&](const char* m) {
+    return text.compare(0, 3, m) == 0 &&
+           (text.size() == 3 || text[3] == ' ' || text[3] == '\t' || text[3] == '\n');
+  };
+  if (value.IsScalar() && (marker("---") || marker("..."))) {
+    YAML::Emitter quoted;
+    quoted << YAML::DoubleQuoted << value;
+    text = quoted.c_str();
+  }
+  return text;
 }
 
 std::vector<std::string> SetOverrides(YamlReader& reader, const std::string& key) {

@@ -17,7 +17,8 @@
 
 namespace handy::io::detail {
 
-/// A YAML value as the text an override carries (flow style, one line).
+/// A YAML value as the text an override carries (flow style, one line), which YAML::Load reads
+/// back as the same value.
 std::string FlowText(const YAML::Node& value);
 
 /// The entries of the `set:` map at `key` as KEY=VALUE overrides (InputError at `key` when it

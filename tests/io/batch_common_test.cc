@@ -2,7 +2,7 @@
 // index exactly once whatever the number of threads, and a run's input error is mapped to
 // the override it is about (the last one applied whose key covers the error's); the one check
 // that a path read from an input is a regular file (WhyNotAFile, ScenarioFileAt), which never
-// throws.
+// throws; a value's flow text reads back as the same value.
 #include "io/batch_common.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +16,8 @@
 #include <system_error>
 #include <thread>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "testing/cli.h"
 
@@ -67,6 +69,22 @@ TEST(ForEachIndex, WithOneJobTheIndicesRunInOrderOnTheCallersThread) {
 
 // Each kind of path an input may give, with the reason the errors print (the system's text for
 // a name longer than NAME_MAX, 255 bytes on Linux, is strerror(ENAMETOOLONG)).
+TEST(FlowText, ReadsBackAsTheSameValueEvenWhenItStartsLikeADocumentMarker) {
+  // A file's value becomes an override's text, which is parsed again as a document of its own:
+  // "... 0.35" inside a flow list is a string, alone it was the document end (null).
+  const YAML::Node list = YAML::Load("[0.25, ... 0.35, ..., ---, --- a, ----, ...x, 'q', [1, 2]]");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string text = FlowText(list[i]);
+    const YAML::Node back = YAML::Load(text);
+    ASSERT_EQ(back.Type(), list[i].Type()) << i << ": " << text;
+    if (list[i].IsScalar()) EXPECT_EQ(back.Scalar(), list[i].Scalar()) << i << ": " << text;
+  }
+  EXPECT_EQ(FlowText(list[0]), "0.25");  // plain where plain reads back: numbers stay numbers
+  EXPECT_EQ(FlowText(list[5]), "----");
+  EXPECT_EQ(FlowText(list[1]), "\"... 0.35\"");
+  EXPECT_EQ(FlowText(list[8]), "[1, 2]");
+}
+
 TEST(WhyNotAFile, SaysWhyAndNeverThrows) {
   const TempDir dir;
   const std::string file = WriteFile(dir.path() / "v.yaml", "mass: 1\n");
