@@ -71,6 +71,8 @@ if [ -n "$skips" ]; then
   echo "$skips" | sed 's/^/  /'
   grep -h -m1 'the sanitizer build owns the allocator' "$BUILD/Testing/Temporary/LastTest.log" | sed 's/^/  reason: /' || true
 fi
+[ "$SCOPE" = all ] && echo "sanitize: package_install and package_deb are not in this build (they" \
+  "install the library, here an instrumented one; the regular build runs them)"
 reports=$(find "$REPORTS" -type f | wc -l)
 for f in $(find "$REPORTS" -type f); do
   echo "==== $f"

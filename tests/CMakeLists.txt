@@ -49,8 +49,12 @@ add_test(NAME docs_references
                  ${PROJECT_SOURCE_DIR})
 
 # The installed package (tests/package/, docs/install.md): an outside project against
-# `cmake --install` into a temporary prefix, and the Debian packages from CPack.
-if(HANDY_INSTALL)
+# `cmake --install` into a temporary prefix, and the Debian packages from CPack. Not in a
+# sanitizer build: its library is instrumented (an outside project would have to link the
+# sanitizer runtimes), which is not what a user installs; the regular build runs them.
+if(HANDY_INSTALL AND (HANDY_SANITIZE OR HANDY_SANITIZE_UNDEFINED))
+  message(STATUS "handy: package_install and package_deb left out (a sanitizer build)")
+elseif(HANDY_INSTALL)
   add_test(NAME package_install
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh ${PROJECT_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})

@@ -273,9 +273,12 @@ TEST_F(LosGuidanceTest, YawRateCommandIsTheRateOfTheCommandedCourse) {
           const double side = trial % 2 ? 1.0 : -1.0;
           const Vector2 n(-std::sin(pp.heading), std::cos(pp.heading));
           const Vector2 p_xy = pp.position + side * rng.Uniform(0.05, 0.3) * n;
+          // One draw a statement: the order of a call's arguments is unspecified (g++ and
+          // clang++ differ), and the draws must not depend on the compiler.
+          const double yaw_off = rng.Uniform(-0.3, 0.3);  // drawn first, as g++ did
+          const double depth = 2.0 + rng.Uniform(-0.1, 0.1);
           Vector6 eta, nu;
-          State(Vector3(p_xy.x(), p_xy.y(), 2.0 + rng.Uniform(-0.1, 0.1)),
-                pp.heading + rng.Uniform(-0.3, 0.3), 0.25, &eta, &nu);
+          State(Vector3(p_xy.x(), p_xy.y(), depth), pp.heading + yaw_off, 0.25, &eta, &nu);
           eta(3) = rng.Uniform(-0.1, 0.1);
           eta(4) = rng.Uniform(-0.1, 0.1);
           nu << rng.Uniform(0.15, 0.35), rng.Uniform(-0.08, 0.08), rng.Uniform(-0.05, 0.05),
