@@ -137,12 +137,13 @@ YAML::Node Unshared(const YAML::Node& n, size_t* budget, const std::string& file
   return copy;
 }
 
-/// The first scalar (key or value) of the tree that is not UTF-8, as a dotted path; false if
-/// there is none.
-bool FindNonUtf8(const YAML::Node& n, const std::string& path, std::string* where, size_t* byte) {
+/// The first scalar (key or value) of the tree with a bad byte (`offset` of its text is not
+/// npos: Utf8ErrorOffset, ControlCharOffset), as a dotted path; false if there is none.
+bool FindBadByte(const YAML::Node& n, const std::string& path, size_t (*offset)(std::string_view),
+                 std::string* where, size_t* byte) {
   switch (n.Type()) {
     case YAML::NodeType::Scalar: {
-      const size_t bad = Utf8ErrorOffset(n.Scalar());
+      const size_t bad = offset(n.Scalar());
       if (bad == std::string::npos) return false;
       *where = path;
       *byte = bad;
@@ -150,19 +151,19 @@ bool FindNonUtf8(const YAML::Node& n, const std::string& path, std::string* wher
     }
     case YAML::NodeType::Sequence:
       for (size_t i = 0; i < n.size(); ++i) {
-        if (FindNonUtf8(n[i], fmt::format("{}[{}]", path, i), where, byte)) return true;
+        if (FindBadByte(n[i], fmt::format("{}[{}]", path, i), offset, where, byte)) return true;
       }
       return false;
     case YAML::NodeType::Map:
       for (const auto& kv : n) {
         const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
         const std::string sub = path.empty() ? key : path + "." + key;
-        if (Utf8ErrorOffset(key) != std::string::npos) {
+        if (offset(key) != std::string::npos) {
           *where = path.empty() ? "" : path;
-          *byte = Utf8ErrorOffset(key);
+          *byte = offset(key);
           return true;
         }
-        if (FindNonUtf8(kv.second, sub, where, byte)) return true;
+        if (FindBadByte(kv.second, sub, offset, where, byte)) return true;
       }
       return false;
     default:
@@ -284,11 +285,12 @@ YAML::Node ParseYamlFile(const std::string& path) {
   if (!in) {
     throw InputError(path, "", std::string("cannot read the file (") + std::strerror(errno) + ")");
   }
-  std::stringstream text;
-  text << in.rdbuf();
+  std::stringstream read;
+  read << in.rdbuf();
+  const std::string text = read.str();
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(
         path, "", fmt::format("line {}, column {}: {}", e.mark.line + 1, e.mark.column + 1, e.msg));
@@ -301,10 +303,20 @@ YAML::Node ParseYamlFile(const std::string& path) {
   // a writer fails after the run. (A byte that is not UTF-8 in a comment is harmless.)
   std::string where;
   size_t byte = 0;
-  if (Utf8ErrorOffset(text.str()) != std::string::npos && FindNonUtf8(root, "", &where, &byte)) {
+  if (Utf8ErrorOffset(text) != std::string::npos &&
+      FindBadByte(root, "", Utf8ErrorOffset, &where, &byte)) {
     throw InputError(path, where,
                      fmt::format("expected UTF-8 text, got a byte that is not UTF-8 at byte {} "
                                  "of {} (save the file as UTF-8)",
+                                 byte, where.empty() ? "a key" : "the value"));
+  }
+  // A control character reaches a value as a raw byte or as a double-quoted escape ("\e").
+  if ((ControlCharOffset(text) != std::string::npos || text.find('\\') != std::string::npos) &&
+      FindBadByte(root, "", ControlCharOffset, &where, &byte)) {
+    throw InputError(path, where,
+                     fmt::format("expected text without control characters, got a control "
+                                 "character at byte {} of {} (a tab and a line break are the only "
+                                 "ones a value may hold; a lone carriage return is one)",
                                  byte, where.empty() ? "a key" : "the value"));
   }
   return root;
@@ -315,6 +327,14 @@ YAML::Node ParseYamlFile(const std::string& path) {
 YAML::Node UnsharedTree(const YAML::Node& root, const std::string& file) {
   size_t budget = kMaxUnsharedNodes;
   return Unshared(root, &budget, file);
+}
+
+size_t ControlCharOffset(std::string_view s) {
+  for (size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n') || c == 0x7F) return i;
+  }
+  return std::string::npos;
 }
 
 size_t Utf8ErrorOffset(std::string_view s) {

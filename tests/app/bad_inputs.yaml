@@ -1313,6 +1313,33 @@ cases:
           - ["set:\n", "set:\n  simulation.metrics_from: 5\n"]
     exit: 2
     message: ["cases/sw.yaml: set.simulation.metrics_from", "duplicate key"]
+  - name: sweep_grid_value_document_marker
+    args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
+    files:
+      sw.yaml:
+        from: studies/sweep-hr-speed-current.yaml
+        replace:
+          - ["[0.15, 0.25, 0.35]", "[0.15, 0.25, ... 0.35]"]
+    exit: 2
+    message: ["cases/sw.yaml: grid.trajectory.speed", "the string '... 0.35'"]
+  - name: sweep_set_value_lone_carriage_return
+    args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
+    files:
+      sw.yaml:
+        from: studies/sweep-hr-speed-current.yaml
+        replace:
+          - ["simulation.duration: 40", "simulation.duration: 40   \r\r"]
+    exit: 2
+    message: ["cases/sw.yaml: set.simulation.duration", "control character at byte 5"]
+  - name: scenario_value_escape_character
+    args: ["run", "cases/s.yaml"]
+    files:
+      s.yaml:
+        from: scenarios/paper-hp.yaml
+        replace:
+          - ["speed: 0.25", "speed: \"0.25\\e[31m\""]
+    exit: 2
+    message: ["cases/s.yaml: trajectory.speed", "control character at byte 4"]
   - name: sweep_grid_key_bad
     args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
     files:

@@ -33,6 +33,17 @@ TEST(Utf8ErrorOffset, AcceptsUtf8AndFindsTheFirstBadByte) {
   EXPECT_EQ(Utf8ErrorOffset("\xff"), 0u);
 }
 
+TEST(ControlCharOffset, FindsTheFirstControlCharacterButATabOrALineFeed) {
+  EXPECT_EQ(ControlCharOffset(""), std::string::npos);
+  EXPECT_EQ(ControlCharOffset("a\tb\nc caf\xc3\xa9"), std::string::npos);
+  EXPECT_EQ(ControlCharOffset("40   \r\r"), 5u);  // a lone carriage return
+  EXPECT_EQ(ControlCharOffset(std::string("x\0y", 3)), 1u);
+  EXPECT_EQ(ControlCharOffset("ab\x1f"), 2u);
+  EXPECT_EQ(ControlCharOffset("\x7f"), 0u);  // DEL
+  EXPECT_EQ(ControlCharOffset("\x1b[31m"), 0u);
+  EXPECT_EQ(ControlCharOffset(" \x20~"), std::string::npos);  // space and '~' are printable
+}
+
 TEST(QuotedText, PrintableShortAndCut) {
   EXPECT_EQ(QuotedText("T1"), "'T1'");
   EXPECT_EQ(QuotedText("caf\xc3\xa9"), "'caf\xc3\xa9'");  // whole UTF-8 characters kept

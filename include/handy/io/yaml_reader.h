@@ -102,6 +102,12 @@ inline constexpr size_t kMaxUnsharedNodes = 1000000;
 /// overlong forms, no surrogates, at most U+10FFFF); std::string::npos when it is all UTF-8.
 size_t Utf8ErrorOffset(std::string_view text);
 
+/// Byte offset of the first control character of `text` other than a tab or a line feed (the C0
+/// controls and DEL); std::string::npos when there is none. yaml-cpp keeps a lone carriage
+/// return inside a plain value ("40 \r\r" reads as the number 40, yet the text carries on into
+/// an override and a CSV cell); a CRLF line end it drops, so CRLF files are fine.
+size_t ControlCharOffset(std::string_view text);
+
 /// `text` in single quotes for a message: printable ASCII and whole UTF-8 characters as they
 /// are, other bytes as \xNN, cut after max_bytes with "(first N of M bytes)".
 std::string QuotedText(std::string_view text, size_t max_bytes = kMaxEchoedBytes);
