@@ -5,14 +5,14 @@
 # Python module are not built here (the regular build tests them). The fuzz targets are built in
 # the same folder (HANDY_BUILD_FUZZERS=ON) and run by scripts/fuzz.sh.
 #
-# SANITIZE_SCOPE=ci (what scripts/test.sh, and so CI, runs: docs/testing.md, "Sanitizers and
-# fuzzing") builds and runs only the CLI, the tests of tests/io and tests/app (the loaders, the
-# writers, the output folders, the bad-input corpus, the CLI as a program), the no-allocation test
-# (which skips there, with its reason) and the fuzz targets: the whole suite under ASan does not fit
-# CI's budget on 2 cores.
+# scripts/test.sh (and so CI) runs it whole (docs/testing.md, "Sanitizers and fuzzing"): every
+# C++ test but the two package tests, which would install an instrumented library.
+# SANITIZE_SCOPE=ci builds and runs only the CLI, the tests of tests/io and tests/app (the loaders,
+# the writers, the output folders, the bad-input corpus, the CLI as a program), the no-allocation
+# test (which skips there, with its reason) and the fuzz targets: a third of the build.
 #
-#   bash scripts/sanitize.sh                  # build-asan/, all tests
-#   SANITIZE_SCOPE=ci bash scripts/sanitize.sh            # the io/app part (CI)
+#   bash scripts/sanitize.sh                  # build-asan/, all tests (CI)
+#   SANITIZE_SCOPE=ci bash scripts/sanitize.sh            # the io/app part
 #   SANITIZE_BUILD_DIR=/tmp/asan bash scripts/sanitize.sh -R scenario   # extra args go to ctest
 #   SANITIZE_BUILD_ONLY=1 bash scripts/sanitize.sh     # configure and build only
 #   SANITIZE_SCOPE=fuzz SANITIZE_BUILD_ONLY=1 bash scripts/sanitize.sh   # the fuzz targets only
