@@ -300,19 +300,19 @@ YAML::Node ParseYamlFile(const std::string& path) {
                      "expected a map of keys (KEY: VALUE lines), got " + DescribeNode(root));
   }
   // Text goes into JSON and CSV files, which are UTF-8: check it here, naming the key, not when
-  // a writer fails after the run. (A byte that is not UTF-8 in a comment is harmless.)
+  // a writer fails after the run. (A byte that is not UTF-8 in a comment is harmless.) Every
+  // scalar of the tree, not only when the file's bytes look wrong: yaml-cpp turns a NUL byte and
+  // the one after it into 0xA0, which is not UTF-8, in a file that is.
   std::string where;
   size_t byte = 0;
-  if (Utf8ErrorOffset(text) != std::string::npos &&
-      FindBadByte(root, "", Utf8ErrorOffset, &where, &byte)) {
+  if (FindBadByte(root, "", Utf8ErrorOffset, &where, &byte)) {
     throw InputError(path, where,
                      fmt::format("expected UTF-8 text, got a byte that is not UTF-8 at byte {} "
                                  "of {} (save the file as UTF-8)",
                                  byte, where.empty() ? "a key" : "the value"));
   }
   // A control character reaches a value as a raw byte or as a double-quoted escape ("\e").
-  if ((ControlCharOffset(text) != std::string::npos || text.find('\\') != std::string::npos) &&
-      FindBadByte(root, "", ControlCharOffset, &where, &byte)) {
+  if (FindBadByte(root, "", ControlCharOffset, &where, &byte)) {
     throw InputError(path, where,
                      fmt::format("expected text without control characters, got a control "
                                  "character at byte {} of {} (a tab and a line break are the only "

@@ -1340,6 +1340,12 @@ cases:
           - ["speed: 0.25", "speed: \"0.25\\e[31m\""]
     exit: 2
     message: ["cases/s.yaml: trajectory.speed", "control character at byte 4"]
+  - name: sweep_grid_value_nul_byte
+    args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
+    files:
+      sw.yaml: {latin1: "name: g\nbase: ../scenarios/paper-hp.yaml\ngrid:\n  controller.solution: [roll, yaw]\n  trajectory.speed: [0.2, e\x00_]\n"}
+    exit: 2
+    message: ["cases/sw.yaml: grid.trajectory.speed[1]", "not UTF-8 at byte 1"]
   - name: sweep_grid_key_bad
     args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
     files:
