@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+
 #include "handy/common/angles.h"
 #include "handy/io/input_error.h"
 #include "handy/io/scenario.h"
@@ -75,6 +78,35 @@ TEST(LoadYamlFile, NamesTheKeyOfTextThatIsNotUtf8) {
   }
   const std::string only_comment = WriteFile(dir.path() / "b.yaml", "# caf\xe9\nname: ok\n");
   EXPECT_EQ(LoadYamlFile(only_comment)["name"].as<std::string>(), "ok");
+}
+
+TEST(LoadYamlFile, NamesTheKeyOfAControlCharacterAndTakesCrlfLineEnds) {
+  TempDir dir;
+  // A lone carriage return inside a value, a NUL byte (yaml-cpp reads it and the next byte as
+  // 0xA0), an escape: each refused at its key.
+  const std::pair<std::string, std::string> bad[] = {
+      {std::string("name: ok\nspeed: 40  \r\r  # c\n"), "speed"},
+      {std::string("name: ok\nl: [1, e") + '\0' + "_]\n", "l[1]"},
+      {std::string("name: ok\nm: {d: \"a\\eb\"}\n"), "m.d"}};
+  for (const auto& [text, key] : bad) {
+    const std::string f = WriteFile(dir.path() / "c.yaml", text);
+    try {
+      LoadYamlFile(f);
+      ADD_FAILURE() << "accepted: " << QuotedText(text);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+  }
+  // CRLF line ends (a file saved on Windows): yaml-cpp drops the CR of each, in plain, quoted
+  // and block values alike.
+  const std::string crlf = WriteFile(dir.path() / "d.yaml",
+                                     "name: ok\r\nspeed: 40\r\nq: \"a\r\n  b\"\r\n"
+                                     "block: |\r\n  l1\r\n  l2\r\nl: [x,\r\n y]\r\n");
+  const YAML::Node n = LoadYamlFile(crlf);
+  EXPECT_EQ(n["speed"].as<double>(), 40.0);
+  EXPECT_EQ(n["q"].as<std::string>(), "a b");
+  EXPECT_EQ(n["block"].as<std::string>(), "l1\nl2\n");
+  EXPECT_EQ(n["l"][1].as<std::string>(), "y");
 }
 
 TEST(LoadYamlFile, AFolderIsNotAFile) {
