@@ -1,5 +1,6 @@
 #include "batch_common.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -110,6 +111,10 @@ std::vector<std::string> SetOverrides(YamlReader& reader, const std::string& key
     if (k.empty() || k.find('=') != std::string::npos) {
       throw reader.Error(
           key, "expected dotted keys such as controller.solution, got " + DescribeNode(kv.first));
+    }
+    if (k.size() > kMaxKeyBytes) {
+      throw reader.Error(key, fmt::format("expected keys of at most {} bytes, got {} of {} bytes",
+                                          kMaxKeyBytes, QuotedText(k), k.size()));
     }
     if (!seen.insert(k).second) throw reader.Error(key + "." + k, "duplicate key");
     overrides.push_back(k + "=" + FlowText(kv.second));

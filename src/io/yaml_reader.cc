@@ -194,6 +194,10 @@ Override ParseOverride(const std::string& text) {
                                  static_cast<unsigned char>(text[Utf8ErrorOffset(text)]),
                                  Utf8ErrorOffset(text)));
   }
+  if (eq > kMaxKeyBytes) {
+    throw InputError("--set", QuotedText(text.substr(0, eq)),
+                     fmt::format("expected a key of at most {} bytes, got {}", kMaxKeyBytes, eq));
+  }
   Override o{text.substr(0, eq), text.substr(eq + 1)};
   if (o.value.empty()) {
     // "KEY=" would silently mean the default; say what to write instead.

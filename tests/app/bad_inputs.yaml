@@ -1346,6 +1346,28 @@ cases:
       sw.yaml: {latin1: "name: g\nbase: ../scenarios/paper-hp.yaml\ngrid:\n  controller.solution: [roll, yaw]\n  trajectory.speed: [0.2, e\x00_]\n"}
     exit: 2
     message: ["cases/sw.yaml: grid.trajectory.speed[1]", "not UTF-8 at byte 1"]
+  - name: sweep_set_key_too_long
+    args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
+    files:
+      sw.yaml:
+        from: studies/sweep-hr-speed-current.yaml
+        replace:
+          - ["simulation.metrics_from: 10", "simulation.xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx: 10"]
+    exit: 2
+    message: ["cases/sw.yaml: set", "at most 256 bytes", "of 311 bytes"]
+  - name: sweep_grid_key_too_long
+    args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
+    files:
+      sw.yaml:
+        from: studies/sweep-hr-speed-current.yaml
+        replace:
+          - ["trajectory.speed: [0.15", "trajectory.ssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssss: [0.15"]
+    exit: 2
+    message: ["cases/sw.yaml: grid", "at most 256 bytes", "of 311 bytes"]
+  - name: set_key_too_long
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "trajectory.ssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssssss=1"]
+    exit: 2
+    message: ["--set", "at most 256 bytes, got 311"]
   - name: sweep_grid_key_bad
     args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
     files:

@@ -95,6 +95,10 @@ std::string DescribeNode(const YAML::Node& node);
 
 /// Longest scalar DescribeNode echoes as it is [bytes].
 inline constexpr size_t kMaxEchoedBytes = 80;
+/// Longest dotted key an override (`--set`, a `set:`, `grid:` or `monte_carlo` map) may have
+/// [bytes]: the longest real one is some 40; a resolved sweep writes its keys as YAML implicit
+/// keys, which YAML limits to 1024 characters, so a longer one would not load again.
+inline constexpr size_t kMaxKeyBytes = 256;
 /// Most nodes a tree may have once its aliases are expanded (UnsharedTree).
 inline constexpr size_t kMaxUnsharedNodes = 1000000;
 
