@@ -97,6 +97,12 @@ std::string FlowText(const YAML::Node& value) {
   return text;
 }
 
+void CheckKeyLength(const YamlReader& reader, const std::string& at, const std::string& key) {
+  if (key.size() <= kMaxKeyBytes) return;
+  throw reader.Error(at, fmt::format("expected keys of at most {} bytes, got {} of {} bytes",
+                                     kMaxKeyBytes, QuotedText(key), key.size()));
+}
+
 std::vector<std::string> SetOverrides(YamlReader& reader, const std::string& key) {
   std::vector<std::string> overrides;
   if (!reader.Has(key)) return overrides;
@@ -112,10 +118,7 @@ std::vector<std::string> SetOverrides(YamlReader& reader, const std::string& key
       throw reader.Error(
           key, "expected dotted keys such as controller.solution, got " + DescribeNode(kv.first));
     }
-    if (k.size() > kMaxKeyBytes) {
-      throw reader.Error(key, fmt::format("expected keys of at most {} bytes, got {} of {} bytes",
-                                          kMaxKeyBytes, QuotedText(k), k.size()));
-    }
+    CheckKeyLength(reader, key, k);
     if (!seen.insert(k).second) throw reader.Error(key + "." + k, "duplicate key");
     overrides.push_back(k + "=" + FlowText(kv.second));
   }

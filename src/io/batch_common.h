@@ -21,6 +21,10 @@ namespace handy::io::detail {
 /// back as the same value.
 std::string FlowText(const YAML::Node& value);
 
+/// Refuses a dotted key of a map (`set:`, `grid:`, `monte_carlo`) longer than kMaxKeyBytes, as
+/// an error at `at` of `reader` (the map itself: the key is too long to name as a path).
+void CheckKeyLength(const YamlReader& reader, const std::string& at, const std::string& key);
+
 /// The entries of the `set:` map at `key` as KEY=VALUE overrides (InputError at `key` when it
 /// is not a map of dotted keys).
 std::vector<std::string> SetOverrides(YamlReader& reader, const std::string& key);

@@ -31,6 +31,7 @@
 namespace handy::io {
 namespace {
 
+using detail::CheckKeyLength;
 using detail::FlowText;
 using detail::KeyUnder;
 using detail::Normalized;
@@ -41,10 +42,7 @@ namespace fs = std::filesystem;
 
 /// A grid or Monte Carlo key must be a dotted key that --set accepts.
 void CheckDottedKey(const YamlReader& r, const std::string& key) {
-  if (key.size() > kMaxKeyBytes) {
-    throw r.Error("", fmt::format("expected keys of at most {} bytes, got {} of {} bytes",
-                                  kMaxKeyBytes, QuotedText(key), key.size()));
-  }
+  CheckKeyLength(r, "", key);
   try {
     ParseOverride(key + "=0");
   } catch (const InputError&) {
