@@ -54,7 +54,7 @@ ControlInput InputAt(const Trajectory& scan, double t, unsigned seed) {
   Vector6 eta = in.ref.eta;
   eta(kRoll) = 0.0;
   eta.head<3>() +=
-      Vector3(rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05));
+      Vector3{rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05)};
   eta(kRoll) = rng.Uniform(-0.1, 0.1);
   eta(kYaw) += rng.Uniform(-0.1, 0.1);
   in.eta = eta;

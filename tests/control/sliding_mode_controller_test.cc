@@ -89,15 +89,17 @@ TEST(SmcSurfaces, SigmaDotIsAffineInTheActuatedWrench) {
   const double kH = 1e-4;
   for (const double t : {20.0, 45.0, 50.0, 80.0}) {
     for (int trial = 0; trial < 5; ++trial) {
-      ControlInput in = InputAt(*traj, t, rng.Vec3(-0.1, 0.1), rng.Uniform(-0.2, 0.2));
+      const Vector3 offset = rng.Vec3(-0.1, 0.1);
+      const double roll = rng.Uniform(-0.2, 0.2);
+      ControlInput in = InputAt(*traj, t, offset, roll);
       in.eta(3) = rng.Uniform(-0.2, 0.2);
       in.eta(4) = rng.Uniform(-0.2, 0.2);
       in.nu << 0.25 + rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05),
           rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1);
-      const Eigen::Vector4d I(rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1),
-                              rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1));
-      const Eigen::Vector4d tau_a(rng.Uniform(-5, 5), rng.Uniform(-5, 5), rng.Uniform(-1, 1),
-                                  rng.Uniform(-1, 1));
+      const Eigen::Vector4d I{rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1),
+                              rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1)};
+      const Eigen::Vector4d tau_a{rng.Uniform(-5, 5), rng.Uniform(-5, 5), rng.Uniform(-1, 1),
+                                  rng.Uniform(-1, 1)};
       Vector6 tau = Vector6::Zero();
       tau(0) = tau_a(0), tau(2) = tau_a(1), tau(3) = tau_a(2), tau(5) = tau_a(3);
       SmcSurfaces s0;

@@ -478,7 +478,7 @@ TEST(SolutionProperties, OneSwayCompensationWithZeroEyIsAlgorithm1) {
   testing::Rng rng(5);
   int checked = 0;
   for (int trial = 0; trial < 500; ++trial) {
-    const Vector3 E(rng.Uniform(-0.5, 0.5), 0.0, rng.Uniform(-0.5, 0.5));
+    const Vector3 E{rng.Uniform(-0.5, 0.5), 0.0, rng.Uniform(-0.5, 0.5)};
     const SolutionSet set = EnumerateSolutions(testing::RsmActuated(), kPaperTask, E);
     for (const auto& s : set.solutions) {
       EXPECT_LT((s.H_algorithm1 - s.H_exact).cwiseAbs().maxCoeff(), 1e-12);

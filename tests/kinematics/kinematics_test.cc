@@ -226,7 +226,7 @@ TEST(Quaternion, RotationOfTheEulerQuaternionIsJ1) {
 TEST(Quaternion, EulerAnglesReadBackFromTheRotation) {
   Rng rng(8);
   for (int k = 0; k < 500; ++k) {
-    const Vector3 angles(rng.Uniform(-3.1, 3.1), rng.Uniform(-1.5, 1.5), rng.Uniform(-3.1, 3.1));
+    const Vector3 angles{rng.Uniform(-3.1, 3.1), rng.Uniform(-1.5, 1.5), rng.Uniform(-3.1, 3.1)};
     const Vector3 back = EulerFromRotation(RotationBodyToNed(EulerTrig(angles)));
     ASSERT_LT((back - angles).cwiseAbs().maxCoeff(), 1e-12) << angles.transpose();
   }

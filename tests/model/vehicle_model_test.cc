@@ -115,7 +115,7 @@ TEST(VehicleModel, RestoringVanishesWhenLevelAndNeutral) {
   for (int n = 0; n < 200; ++n) {
     VehicleParams p = NeutrallyBuoyant();
     // CG and CB on one vertical line of the body, CG below or above.
-    const Vector2 xy(rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1));
+    const Vector2 xy{rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1)};
     p.r_B << xy, rng.Uniform(-0.05, 0.05);
     p.r_G << xy, rng.Uniform(-0.05, 0.05);
     const VehicleModel model(p);
