@@ -8,6 +8,11 @@
 #include <array>
 #include <string_view>
 
+// Forces inlining of the small functions the plant and controller call several times a step
+// (J1, J2, C(nu) nu, g, D): GCC's -O3 left them out of line, a call and the spilled arguments
+// each time. Inlining changes no number (no FMA contraction without -march, no reordering).
+#define HANDY_STEP_INLINE [[gnu::always_inline]] inline
+
 namespace handy {
 
 using Vector2 = Eigen::Vector2d;

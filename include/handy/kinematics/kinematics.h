@@ -14,13 +14,31 @@
 
 namespace handy {
 
+/// A 3x3 matrix from its nine entries, row by row. Entry by entry rather than Eigen's comma
+/// initializer (`m << ...`), whose out-of-line operator, with its running row and column
+/// checks (Eigen's assertions on, as CI builds) costs about 20 instructions a matrix; the
+/// entries are the same expressions, so the same numbers.
+HANDY_STEP_INLINE Matrix3 Matrix3FromRows(double a00, double a01, double a02, double a10,
+                                          double a11, double a12, double a20, double a21,
+                                          double a22) noexcept {
+  Matrix3 m;
+  m(0, 0) = a00;
+  m(0, 1) = a01;
+  m(0, 2) = a02;
+  m(1, 0) = a10;
+  m(1, 1) = a11;
+  m(1, 2) = a12;
+  m(2, 0) = a20;
+  m(2, 1) = a21;
+  m(2, 2) = a22;
+  return m;
+}
+
 /// Cross-product matrix, Skew(a) * b = a x b.
 inline Matrix3 Skew(const Vector3& a) noexcept {
-  Matrix3 s;
-  s << 0.0, -a.z(), a.y(),  //
-      a.z(), 0.0, -a.x(),   //
-      -a.y(), a.x(), 0.0;
-  return s;
+  return Matrix3FromRows(0.0, -a.z(), a.y(),  //
+                         a.z(), 0.0, -a.x(),  //
+                         -a.y(), a.x(), 0.0);
 }
 
 /// The paper's S(lambda) of eq. (5): S(lambda) = -Skew(lambda).
@@ -69,14 +87,12 @@ inline EulerTrig ShiftedEulerTrig(const EulerTrig& c, const Vector3& eta2,
 }
 
 /// J1 = Rz(psi) Ry(theta) Rx(phi), body to NED (paper eq. 2b in Fossen's ZYX form).
-inline Matrix3 RotationBodyToNed(const EulerTrig& c) noexcept {
-  Matrix3 R;
-  R << c.cpsi * c.cth, -c.spsi * c.cphi + c.cpsi * c.sth * c.sphi,
-      c.spsi * c.sphi + c.cpsi * c.cphi * c.sth,  //
-      c.spsi * c.cth, c.cpsi * c.cphi + c.sphi * c.sth * c.spsi,
-      -c.cpsi * c.sphi + c.sth * c.spsi * c.cphi,  //
-      -c.sth, c.cth * c.sphi, c.cth * c.cphi;
-  return R;
+HANDY_STEP_INLINE Matrix3 RotationBodyToNed(const EulerTrig& c) noexcept {
+  return Matrix3FromRows(c.cpsi * c.cth, -c.spsi * c.cphi + c.cpsi * c.sth * c.sphi,
+                         c.spsi * c.sphi + c.cpsi * c.cphi * c.sth,  //
+                         c.spsi * c.cth, c.cpsi * c.cphi + c.sphi * c.sth * c.spsi,
+                         -c.cpsi * c.sphi + c.sth * c.spsi * c.cphi,  //
+                         -c.sth, c.cth * c.sphi, c.cth * c.cphi);
 }
 
 // Unit quaternions q = [eta, eps1, eps2, eps3] (scalar first, Fossen 2021 section 2.2.2): the
@@ -118,46 +134,39 @@ inline Vector3 EulerFromRotation(const Matrix3& R) noexcept {
 
 /// J2, Euler-angle rates from body rates, eta2_dot = J2 nu2 (paper eq. 2c). Singular at
 /// theta = ±pi/2; callers check cos(theta) (the simulator stops there with a message).
-inline Matrix3 EulerRateMatrix(const EulerTrig& c) noexcept {
+HANDY_STEP_INLINE Matrix3 EulerRateMatrix(const EulerTrig& c) noexcept {
   const double sec = 1.0 / c.cth;  // one division, not three (the plant calls this 4 x a step)
   const double tth = c.sth * sec;
-  Matrix3 T;
-  T << 1.0, c.sphi * tth, c.cphi * tth,  //
-      0.0, c.cphi, -c.sphi,              //
-      0.0, c.sphi * sec, c.cphi * sec;
-  return T;
+  return Matrix3FromRows(1.0, c.sphi * tth, c.cphi * tth,  //
+                         0.0, c.cphi, -c.sphi,             //
+                         0.0, c.sphi * sec, c.cphi * sec);
 }
 
 /// J2⁻¹, body rates from Euler-angle rates (Fossen 2021, eq. 2.41).
 inline Matrix3 EulerRateMatrixInverse(const EulerTrig& c) noexcept {
-  Matrix3 Ti;
-  Ti << 1.0, 0.0, -c.sth,           //
-      0.0, c.cphi, c.cth * c.sphi,  //
-      0.0, -c.sphi, c.cth * c.cphi;
-  return Ti;
+  return Matrix3FromRows(1.0, 0.0, -c.sth,             //
+                         0.0, c.cphi, c.cth * c.sphi,  //
+                         0.0, -c.sphi, c.cth * c.cphi);
 }
 
 /// d(J2⁻¹)/dt for Euler-angle rates phi_dot, theta_dot.
 inline Matrix3 EulerRateMatrixInverseDot(const EulerTrig& c, double phi_dot,
                                          double theta_dot) noexcept {
-  Matrix3 D;
-  D << 0.0, 0.0, -c.cth * theta_dot,                                                   //
+  return Matrix3FromRows(
+      0.0, 0.0, -c.cth * theta_dot,                                                    //
       0.0, -c.sphi * phi_dot, -c.sth * theta_dot * c.sphi + c.cth * c.cphi * phi_dot,  //
-      0.0, -c.cphi * phi_dot, -c.sth * theta_dot * c.cphi - c.cth * c.sphi * phi_dot;
-  return D;
+      0.0, -c.cphi * phi_dot, -c.sth * theta_dot * c.cphi - c.cth * c.sphi * phi_dot);
 }
 
 /// dJ2/dt for Euler-angle rates phi_dot, theta_dot (derivative of eq. 2c).
 inline Matrix3 EulerRateMatrixDot(const EulerTrig& c, double phi_dot, double theta_dot) noexcept {
   const double ct2 = c.cth * c.cth;
   const double tth = c.sth / c.cth;
-  Matrix3 D;
-  D << 0.0, c.cphi * tth * phi_dot + c.sphi / ct2 * theta_dot,
-      -c.sphi * tth * phi_dot + c.cphi / ct2 * theta_dot,  //
-      0.0, -c.sphi * phi_dot, -c.cphi * phi_dot,           //
-      0.0, (c.cphi * phi_dot + c.sphi * tth * theta_dot) / c.cth,
-      (-c.sphi * phi_dot + c.cphi * tth * theta_dot) / c.cth;
-  return D;
+  return Matrix3FromRows(0.0, c.cphi * tth * phi_dot + c.sphi / ct2 * theta_dot,
+                         -c.sphi * tth * phi_dot + c.cphi / ct2 * theta_dot,  //
+                         0.0, -c.sphi * phi_dot, -c.cphi * phi_dot,           //
+                         0.0, (c.cphi * phi_dot + c.sphi * tth * theta_dot) / c.cth,
+                         (-c.sphi * phi_dot + c.cphi * tth * theta_dot) / c.cth);
 }
 
 /// J(eta) = blockdiag(J1, J2) (paper eq. 2a).
@@ -201,7 +210,7 @@ inline Matrix6 KinematicMatrixInverseDot(const EulerTrig& c, const Vector6& nu) 
 }
 
 /// eta_dot = J(eta) nu (paper eq. 1), without forming J.
-inline Vector6 EtaDot(const EulerTrig& c, const Vector6& nu) noexcept {
+HANDY_STEP_INLINE Vector6 EtaDot(const EulerTrig& c, const Vector6& nu) noexcept {
   Vector6 d;
   d.head<3>() = RotationBodyToNed(c) * nu.head<3>();
   d.tail<3>() = EulerRateMatrix(c) * nu.tail<3>();

@@ -55,7 +55,7 @@ Matrix6 RigidBodyMassMatrix(double mass, const Vector3& r_G, const Matrix3& iner
 /// parametrisation from the mass matrix (Fossen 2021, Thm 3.2 / eq. 6.43):
 /// C(nu) = [[0, -skew(a)], [-skew(a), -skew(b)]] with [a; b] = M nu, so
 /// C(nu) nu = [w x a; v x a + w x b]. Works for M_RB, M_A, or their sum.
-inline Vector6 CoriolisForce(const Matrix6& M, const Vector6& nu) noexcept {
+HANDY_STEP_INLINE Vector6 CoriolisForce(const Matrix6& M, const Vector6& nu) noexcept {
   const Vector6 ab = M * nu;
   const Vector3 v = nu.head<3>(), w = nu.tail<3>();
   const Vector3 a = ab.head<3>(), b = ab.tail<3>();
@@ -83,7 +83,7 @@ class VehicleModel {
   int num_thrusters() const noexcept { return static_cast<int>(B_.cols()); }
 
   /// C(nu) nu = C_RB(nu) nu + C_A(nu) nu (paper eq. 7; Munk moment per params).
-  Vector6 Coriolis(const Vector6& nu) const noexcept {
+  HANDY_STEP_INLINE Vector6 Coriolis(const Vector6& nu) const noexcept {
     if (params_.munk_moment) return CoriolisForce(M_, nu);  // C is linear in M
     return CoriolisRigidBody(nu) + CoriolisAddedMass(nu);
   }
@@ -91,22 +91,22 @@ class VehicleModel {
   Vector6 CoriolisRigidBody(const Vector6& nu) const noexcept { return CoriolisForce(M_RB_, nu); }
   Vector6 CoriolisAddedMass(const Vector6& nu) const noexcept;
   /// D(nu) nu = -diag(linear) nu - diag(quadratic) nu|nu| (Table 1's quadratic terms).
-  Vector6 Damping(const Vector6& nu) const noexcept {
+  HANDY_STEP_INLINE Vector6 Damping(const Vector6& nu) const noexcept {
     return -(params_.linear_damping.array() * nu.array() +
              params_.quadratic_damping.array() * nu.array() * nu.array().abs())
                 .matrix();
   }
   /// g(eta), restoring forces and moments of weight and buoyancy (Fossen 2021, eq. 4.6).
-  Vector6 Restoring(const EulerTrig& c) const noexcept {
+  HANDY_STEP_INLINE Vector6 Restoring(const EulerTrig& c) const noexcept {
     const double n = net_weight_;          // W - B [N]
     const Vector3& m = restoring_moment_;  // W r_G - B r_B [N m]
-    Vector6 g;
-    g << n * c.sth,                                        //
-        -n * c.cth * c.sphi,                               //
-        -n * c.cth * c.cphi,                               //
-        -m.y() * c.cth * c.cphi + m.z() * c.cth * c.sphi,  //
-        m.z() * c.sth + m.x() * c.cth * c.cphi,            //
-        -m.x() * c.cth * c.sphi - m.y() * c.sth;
+    Vector6 g;  // entry by entry, not `g << ...` (see Matrix3FromRows, kinematics.h)
+    g(0) = n * c.sth;
+    g(1) = -n * c.cth * c.sphi;
+    g(2) = -n * c.cth * c.cphi;
+    g(3) = -m.y() * c.cth * c.cphi + m.z() * c.cth * c.sphi;
+    g(4) = m.z() * c.sth + m.x() * c.cth * c.cphi;
+    g(5) = -m.x() * c.cth * c.sphi - m.y() * c.sth;
     return g;
   }
   Vector6 Restoring(const Vector6& eta) const noexcept {
