@@ -156,6 +156,12 @@ bool FindBadByte(const YAML::Node& n, const std::string& path, size_t (*offset)(
       return false;
     case YAML::NodeType::Map:
       for (const auto& kv : n) {
+        // A key may itself be a list or a map (`[a, b]: 1`, `? {a: 1}`): its scalars are
+        // walked as well, named `?` in the path (`g.?[1]`: item 1 of a key of g).
+        if (!kv.first.IsScalar() &&
+            FindBadByte(kv.first, path.empty() ? "?" : path + ".?", offset, where, byte)) {
+          return true;
+        }
         const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
         const std::string sub = path.empty() ? key : path + "." + key;
         if (offset(key) != std::string::npos) {

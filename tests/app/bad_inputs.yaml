@@ -1346,6 +1346,18 @@ cases:
       sw.yaml: {latin1: "name: g\nbase: ../scenarios/paper-hp.yaml\ngrid:\n  controller.solution: [roll, yaw]\n  trajectory.speed: [0.2, e\x00_]\n"}
     exit: 2
     message: ["cases/sw.yaml: grid.trajectory.speed[1]", "not UTF-8 at byte 1"]
+  - name: sweep_grid_value_control_char_in_a_list_key
+    args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
+    files:
+      sw.yaml: {latin1: "name: g\nbase: ../scenarios/paper-hp.yaml\ngrid:\n  controller.K: [[{\"2.\x1d\": 8}]: 1]\n"}
+    exit: 2
+    message: ["cases/sw.yaml: grid.controller.K[0].?[0]", "control character at byte 2"]
+  - name: sweep_grid_value_latin1_in_a_map_key
+    args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
+    files:
+      sw.yaml: {latin1: "name: g\nbase: ../scenarios/paper-hp.yaml\ngrid:\n  controller.K: [{[8, \"\xe9\"]: 1}]\n"}
+    exit: 2
+    message: ["cases/sw.yaml: grid.controller.K[0].?[1]", "not UTF-8 at byte 0"]
   - name: sweep_set_key_too_long
     args: ["sweep", "cases/sw.yaml", "--no-plots", "--quiet"]
     files:
