@@ -211,8 +211,11 @@ Vector6 VehicleModel::AccelerationFromRotation(const Matrix3& R, const Vector6& 
                    M_A_ * nu_c_dot);
 }
 
-Vector12 VehicleModel::StateDerivative(const Vector12& x, const EulerTrig& c, const Vector6& tau,
-                                       const Vector3& current_ned) const noexcept {
+// flatten: everything it calls inlined, Eigen's product assignments too (four calls a step;
+// with Eigen's assertions off GCC otherwise left M⁻¹ (...) out of line, ~75 instructions a call).
+[[gnu::flatten]] Vector12 VehicleModel::StateDerivative(const Vector12& x, const EulerTrig& c,
+                                                        const Vector6& tau,
+                                                        const Vector3& current_ned) const noexcept {
   const Vector6 eta = x.head<6>(), nu = x.tail<6>();
   Vector12 dx;
   dx.head<6>() = EtaDot(c, nu);
