@@ -47,8 +47,8 @@ class Fault:
 FAULTS = [
     # --- kinematics (header-only: every object that includes it is rebuilt, the slowest) ------
     Fault("J1 (eq. 2b): one sign of the ZYX rotation", "include/handy/kinematics/kinematics.h",
-          "R << c.cpsi * c.cth, -c.spsi * c.cphi + c.cpsi * c.sth * c.sphi,",
-          "R << c.cpsi * c.cth, c.spsi * c.cphi + c.cpsi * c.sth * c.sphi,"),
+          "return Matrix3FromRows(c.cpsi * c.cth, -c.spsi * c.cphi + c.cpsi * c.sth * c.sphi,",
+          "return Matrix3FromRows(c.cpsi * c.cth, c.spsi * c.cphi + c.cpsi * c.sth * c.sphi,"),
     # --- model -------------------------------------------------------------------------------
     Fault("M_RB: sign of m S(r_G)", "src/model/vehicle_model.cc",
           "M.bottomLeftCorner<3, 3>() = mass * S;", "M.bottomLeftCorner<3, 3>() = -mass * S;"),
