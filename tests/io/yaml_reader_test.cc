@@ -83,26 +83,16 @@ TEST(LoadYamlFile, NamesTheKeyOfTextThatIsNotUtf8) {
 TEST(LoadYamlFile, NamesTheKeyOfAControlCharacterAndTakesCrlfLineEnds) {
   TempDir dir;
   // A lone carriage return inside a value, a NUL byte (yaml-cpp reads it and the next byte as
-  // 0xA0), an escape: each refused at its key.
+  // 0xA0), an escape: each refused at its key. Then the same inside a key that is itself a list
+  // or a map (`[a, b]: 1`, `? {k: v}`): refused at the key's item, `?` in the path (found by
+  // sweep_fuzzer; the walk skipped such keys).
   const std::pair<std::string, std::string> bad[] = {
       {std::string("name: ok\nspeed: 40  \r\r  # c\n"), "speed"},
       {std::string("name: ok\nl: [1, e") + '\0' + "_]\n", "l[1]"},
-      {std::string("name: ok\nm: {d: \"a\\eb\"}\n"), "m.d"}};
-  // The same inside a key that is itself a list or a map (`[a, b]: 1`, `? {k: v}`): refused at
-  // the key's item, `?` in the path (found by sweep_fuzzer; the walk skipped such keys).
-  const std::pair<std::string, std::string> in_keys[] = {
+      {std::string("name: ok\nm: {d: \"a\\eb\"}\n"), "m.d"},
       {std::string("name: ok\ng: [[{\"a\x1d\": 1}]: 2]\n"), "g[0].?[0]"},
       {std::string("name: ok\ng:\n  ? [x, \"y\\e\"]\n  : 3\n"), "g.?[1]"},
       {std::string("name: ok\ng: {[x, \"y\xe7\"]: 3}\n"), "g.?[1]"}};
-  for (const auto& [text, key] : in_keys) {
-    const std::string f = WriteFile(dir.path() / "k.yaml", text);
-    try {
-      LoadYamlFile(f);
-      ADD_FAILURE() << "accepted: " << QuotedText(text);
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.key(), key) << e.what();
-    }
-  }
   for (const auto& [text, key] : bad) {
     const std::string f = WriteFile(dir.path() / "c.yaml", text);
     try {
