@@ -200,6 +200,12 @@ Override ParseOverride(const std::string& text) {
                                  static_cast<unsigned char>(text[Utf8ErrorOffset(text)]),
                                  Utf8ErrorOffset(text)));
   }
+  if (const size_t bad = ControlCharOffset(std::string_view(text).substr(0, eq));
+      bad != std::string::npos) {  // named escaped, not echoed raw to the terminal
+    throw InputError("--set", QuotedText(text.substr(0, eq)),
+                     fmt::format("expected a key without control characters, got one at byte {}",
+                                 bad));
+  }
   if (eq > kMaxKeyBytes) {
     throw InputError("--set", QuotedText(text.substr(0, eq)),
                      fmt::format("expected a key of at most {} bytes, got {}", kMaxKeyBytes, eq));
@@ -225,6 +231,19 @@ void ApplyOverride(YAML::Node root, const Override& o) {
   } catch (const YAML::Exception& e) {
     throw InputError("--set", o.key,
                      "the value is not valid YAML (" + e.msg + "), got '" + o.value + "'");
+  }
+  // The value as parsed, as LoadYamlFile checks a file's: a control character typed raw or as
+  // a double-quoted escape ("\x01") would reach the outputs, and the scenario.yaml written
+  // with them would be refused when loaded again.
+  std::string where;
+  size_t byte = 0;
+  if (FindBadByte(value, "", ControlCharOffset, &where, &byte)) {
+    const std::string at = where.empty() || where[0] == '[' ? where : "." + where;
+    throw InputError("--set", o.key + at,
+                     fmt::format("expected text without control characters, got a control "
+                                 "character at byte {} of the value (a tab and a line break are "
+                                 "the only ones a value may hold)",
+                                 byte));
   }
   const std::vector<std::string> parts = SplitKey(o.key);
   if (parts.empty()) throw InputError("--set", o.key, "expected a dotted key");

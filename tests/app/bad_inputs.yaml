@@ -1594,6 +1594,18 @@ cases:
     files:
       st.yaml: {latin1: "name: s\nbase: ../scenarios/paper-hp.yaml\nruns:\n  - label: a\n    note: \"\xe9t\xe9\"\n"}
     message: ["cases/st.yaml: runs[0].note", "UTF-8"]
+  - name: encoding_set_value_control_char_raw
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "description=a\x01b"]
+    message: ["--set description", "control character at byte 1"]
+  - name: encoding_set_value_control_char_escaped
+    args: ["run", "scenarios/paper-hp.yaml", "--set", "description=\"a\\eb\""]
+    message: ["--set description", "control character at byte 1"]
+  - name: encoding_set_value_control_char_in_a_list_item
+    args: ["sweep", "studies/sweep-robustness-lag.yaml", "--no-plots", "--quiet", "--set", "controller.task=[surge, \"\\x02\"]"]
+    message: ["--set controller.task[1]", "control character at byte 0"]
+  - name: encoding_set_key_control_char
+    args: ["compare", "studies/paper.yaml", "--no-plots", "--quiet", "--set", "descr\x01iption=a"]
+    message: ["--set 'descr\\x01iption'", "control characters"]
   - name: finite_mass_matrix_overflows
     args: ["check", "cases/v.yaml"]
     files:

@@ -183,6 +183,40 @@ TEST(ApplyOverride, ListIndicesAreDigitsOnly) {
   EXPECT_EQ(root["l"][1].as<int>(), 2);  // nothing changed
 }
 
+TEST(ApplyOverride, RefusesControlCharactersInTheValueAsParsed) {
+  // As LoadYamlFile refuses them in a file: raw, or as a double-quoted escape, at any depth;
+  // the message names the key and the item. A tab is text, as in a file.
+  const std::pair<const char*, const char*> cases[] = {
+      {"description=a\x01b", "description"},         // raw
+      {"description=\"a\\x01b\"", "description"},   // the escape \x01 in double quotes
+      {"description=\"a\\eb\"", "description"},     // \e, the terminal's escape
+      {"description=a\rb", "description"},           // a lone carriage return
+      {"t={speed: \"0.2\\x1b\"}", "t.speed"},        // in a map value
+      {"t.task=[surge, \"\\x02\"]", "t.task[1]"},    // in a list item
+  };
+  for (const auto& [text, where] : cases) {
+    YAML::Node root = YAML::Load("description: x\nt: {speed: 1, task: [surge]}\n");
+    try {
+      ApplyOverride(root, ParseOverride(text));
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), "--set") << text;
+      EXPECT_EQ(e.key(), where) << text;
+      EXPECT_NE(e.message().find("control character"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(root["description"].as<std::string>(), "x") << text;  // nothing changed
+  }
+  YAML::Node root = YAML::Load("description: x\n");
+  ApplyOverride(root, ParseOverride("description=a\tb"));
+  EXPECT_EQ(root["description"].as<std::string>(), "a\tb");
+  try {  // a key's control character is named escaped, not echoed raw
+    ParseOverride("descr\x01iption=a");
+    ADD_FAILURE() << "a key with a control character was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "'descr\\x01iption'");
+  }
+}
+
 TEST(UnsharedTree, AnOverrideChangesOnlyThePathItNames) {
   // yaml-cpp resolves *x to the anchored node itself: without unsharing, setting b.k sets a.k.
   YAML::Node shared = YAML::Load("a: &x {k: 1}\nb: *x\n");
