@@ -202,9 +202,9 @@ Override ParseOverride(const std::string& text) {
   }
   if (const size_t bad = ControlCharOffset(std::string_view(text).substr(0, eq));
       bad != std::string::npos) {  // named escaped, not echoed raw to the terminal
-    throw InputError("--set", QuotedText(text.substr(0, eq)),
-                     fmt::format("expected a key without control characters, got one at byte {}",
-                                 bad));
+    throw InputError(
+        "--set", QuotedText(text.substr(0, eq)),
+        fmt::format("expected a key without control characters, got one at byte {}", bad));
   }
   if (eq > kMaxKeyBytes) {
     throw InputError("--set", QuotedText(text.substr(0, eq)),

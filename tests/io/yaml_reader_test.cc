@@ -187,12 +187,12 @@ TEST(ApplyOverride, RefusesControlCharactersInTheValueAsParsed) {
   // As LoadYamlFile refuses them in a file: raw, or as a double-quoted escape, at any depth;
   // the message names the key and the item. A tab is text, as in a file.
   const std::pair<const char*, const char*> cases[] = {
-      {"description=a\x01b", "description"},         // raw
-      {"description=\"a\\x01b\"", "description"},   // the escape \x01 in double quotes
-      {"description=\"a\\eb\"", "description"},     // \e, the terminal's escape
-      {"description=a\rb", "description"},           // a lone carriage return
-      {"t={speed: \"0.2\\x1b\"}", "t.speed"},        // in a map value
-      {"t.task=[surge, \"\\x02\"]", "t.task[1]"},    // in a list item
+      {"description=a\x01b", "description"},       // raw
+      {"description=\"a\\x01b\"", "description"},  // the escape \x01 in double quotes
+      {"description=\"a\\eb\"", "description"},    // \e, the terminal's escape
+      {"description=a\rb", "description"},         // a lone carriage return
+      {"t={speed: \"0.2\\x1b\"}", "t.speed"},      // in a map value
+      {"t.task=[surge, \"\\x02\"]", "t.task[1]"},  // in a list item
   };
   for (const auto& [text, where] : cases) {
     YAML::Node root = YAML::Load("description: x\nt: {speed: 1, task: [surge]}\n");
