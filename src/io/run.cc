@@ -213,6 +213,21 @@ void Conclude(const Simulator& sim, const Controller* controller, double wall_ti
     r->reconfigurations = c->reconfigurations();
 }
 
+/// The simulation into `sink` (a SampleSink, or the vector of every sample) with the options'
+/// progress and stop, timed, then concluded into r: what every way of running a scenario does.
+template <class Sink>
+void RunAndConclude(Simulator& sim, const BuiltScenario& b, Sink&& sink, const RunOptions& options,
+                    RunResult* r) {
+  ProgressData pd{&options, sim.duration()};
+  const auto start = std::chrono::steady_clock::now();
+  const SimulationStatus status =
+      sim.Run(std::forward<Sink>(sink),
+              options.progress || TestPauseSet("run") ? ProgressThunk : nullptr, &pd, options.stop);
+  Conclude(sim, b.controller.get(),
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), status,
+           r);
+}
+
 void Finalize(const Simulator& sim, RunResult* r) {
   r->metrics.steps = sim.step_index();
   r->metrics.sim_time_s = sim.time();
@@ -267,14 +282,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   Simulator& sim = *b.simulator;
   RunResult r = Describe(scenario, b, options);
   r.samples.reserve(static_cast<size_t>(sim.num_steps()) + 1);
-  ProgressData pd{&options, sim.duration()};
-  const auto start = std::chrono::steady_clock::now();
-  const SimulationStatus status =
-      sim.Run(&r.samples, options.progress || TestPauseSet("run") ? ProgressThunk : nullptr, &pd,
-              options.stop);
-  Conclude(sim, b.controller.get(),
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), status,
-           &r);
+  RunAndConclude(sim, b, &r.samples, options, &r);
   r.metrics = ComputeMetrics(r.samples, r.dt, scenario.simulation.metrics_from,
                              r.finished() ? LastSample::kFinalState : LastSample::kApplied);
   Finalize(sim, &r);
@@ -288,14 +296,8 @@ RunResult RunScenarioRows(const Scenario& scenario, const RunOptions& options) {
   RunResult r = Describe(scenario, b, options);
   r.samples.reserve(static_cast<size_t>(TimeseriesRows(sim.num_steps(), r.every)));
   RowKeeper keeper(r.every, r.dt, scenario.simulation.metrics_from, &r.samples);
-  ProgressData pd{&options, sim.duration()};
-  const auto start = std::chrono::steady_clock::now();
-  const SimulationStatus status = sim.Run(
-      keeper, options.progress || TestPauseSet("run") ? ProgressThunk : nullptr, &pd, options.stop);
+  RunAndConclude(sim, b, keeper, options, &r);
   keeper.Finish();
-  Conclude(sim, b.controller.get(),
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), status,
-           &r);
   r.metrics =
       keeper.metrics().Finish(r.finished() ? LastSample::kFinalState : LastSample::kApplied);
   Finalize(sim, &r);
@@ -314,13 +316,7 @@ RunResult RunScenarioToFolder(const Scenario& scenario, const fs::path& dir, boo
   TimeseriesWriter writer(r, reconfiguring ? &reconfiguring->reconfigurations() : nullptr,
                           sim.num_steps(), scenario.simulation.metrics_from,
                           tmp.path() / "timeseries.csv");
-  ProgressData pd{&options, sim.duration()};
-  const auto start = std::chrono::steady_clock::now();
-  const SimulationStatus status = sim.Run(
-      writer, options.progress || TestPauseSet("run") ? ProgressThunk : nullptr, &pd, options.stop);
-  Conclude(sim, b.controller.get(),
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), status,
-           &r);
+  RunAndConclude(sim, b, writer, options, &r);
   r.metrics =
       writer.metrics().Finish(r.finished() ? LastSample::kFinalState : LastSample::kApplied);
   Finalize(sim, &r);
