@@ -495,6 +495,34 @@ TEST(ValidateVehicleParams, OffDiagonalAddedMassMustBeSymmetricWithoutDiagonal) 
   EXPECT_EQ(key_of(p), "added_mass");
 }
 
+TEST(VehicleModel, StateDerivativeIsTheEigenExpressionsBitForBit) {
+  // StateDerivative's plain-double path (no current, Munk moment on) must give exactly the bits
+  // of eq. (1) and (7) written with Eigen: EtaDot, M⁻¹ (tau - C(nu) nu - D(nu) nu - g). A sum
+  // taken in another order differs in the last bit for a few percent of the states.
+  VehicleParams coupled = RsmParams();
+  coupled.added_mass_off_diagonal = SwayYawCoupling(-0.8, 0.5);
+  coupled.r_G = Vector3(0.01, -0.02, 0.03);  // a full M: every product term counts
+  Rng rng(23);
+  for (const VehicleParams& p : {RsmParams(), coupled}) {
+    const VehicleModel model(p);
+    long differing = 0;
+    for (int n = 0; n < 20000; ++n) {
+      Vector12 x;
+      x.head<6>() = rng.Vec6(-3.0, 3.0);  // one draw a statement: in order under any compiler
+      x.tail<6>() = rng.Vec6(-2.0, 2.0);
+      const Vector6 tau = rng.Vec6(-20.0, 20.0);
+      const EulerTrig c(Vector3(x.segment<3>(3)));
+      const Vector6 nu = x.tail<6>();
+      Vector12 expected;
+      expected << EtaDot(c, nu),
+          model.M_inv() * (tau - model.Coriolis(nu) - model.Damping(nu) - model.Restoring(c));
+      const Vector12 dx = model.StateDerivative(x, c, tau, Vector3::Zero());
+      for (int i = 0; i < 12; ++i) differing += dx(i) != expected(i);
+    }
+    EXPECT_EQ(differing, 0) << "values of 240,000 that differ from the Eigen expressions";
+  }
+}
+
 TEST(ValidateVehicleParams, SmallValuesAreQuotedAsGivenNotRoundedToZero) {
   // fmt's shortest form: std::to_string would print -1e-09 as "-0.000000".
   auto message_of = [](const VehicleParams& p) -> std::string {
