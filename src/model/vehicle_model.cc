@@ -10,6 +10,7 @@
 
 #include "handy/actuation/thruster_dynamics.h"
 #include "handy/common/error.h"
+#include "handy/common/plain_products.h"
 
 namespace handy {
 namespace {
@@ -211,39 +212,6 @@ Vector6 VehicleModel::AccelerationFromRotation(const Matrix3& R, const Vector6& 
                    M_A_ * nu_c_dot);
 }
 
-namespace {
-
-// The state derivative without a current, written on plain doubles: the same operations in the
-// same order as the Eigen expressions (EtaDot, Coriolis, Damping, Restoring, M⁻¹ (...)), so the
-// same bits (StateDerivativeTest checks it), but 30 % faster in the RK4 loop: Eigen's
-// temporaries went through memory (a closed-loop step calls this 4 times).
-// y = A x for a column-major 6x6 A, each y_i summed over k = 0..5 in order, as Eigen does.
-[[gnu::always_inline]] inline void Product6(const double* A, const double* x, double* y) noexcept {
-  for (int i = 0; i < 6; ++i) {
-    double s = A[i] * x[0];
-    for (int k = 1; k < 6; ++k) s = A[i + 6 * k] * x[k] + s;
-    y[i] = s;
-  }
-}
-
-// y = R x for a 3x3 R given by rows: Eigen sums rows 0 and 1 left to right (a packet) and
-// row 2 as a + (b + c) (its unrolled reduction).
-[[gnu::always_inline]] inline void Product3(const double (&R)[9], const double* x,
-                                            double* y) noexcept {
-  y[0] = (R[0] * x[0] + R[1] * x[1]) + R[2] * x[2];
-  y[1] = (R[3] * x[0] + R[4] * x[1]) + R[5] * x[2];
-  y[2] = R[6] * x[0] + (R[7] * x[1] + R[8] * x[2]);
-}
-
-// c = a x b (Eigen's cross).
-[[gnu::always_inline]] inline void Cross3(const double* a, const double* b, double* c) noexcept {
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-}  // namespace
-
 // flatten: the Eigen path (a current, or the Munk moment off) with everything it calls inlined,
 // Eigen's product assignments too (GCC otherwise left M⁻¹ (...) out of line).
 [[gnu::flatten]] Vector12 VehicleModel::StateDerivative(const Vector12& x, const EulerTrig& c,
@@ -260,6 +228,7 @@ namespace {
     }
     return dx;
   }
+  // The same on plain doubles (include/handy/common/plain_products.h): the same bits, faster.
   const double* nu = x.data() + 6;
   double* out = dx.data();
   // eta_dot = J(eta) nu (paper eq. 1): J1 as RotationBodyToNed, J2 as EulerRateMatrix.
@@ -272,37 +241,18 @@ namespace {
                         -c.sth,
                         c.cth * c.sphi,
                         c.cth * c.cphi};
-  Product3(J1, nu, out);
+  plain::Product3(J1, nu, out);
   const double sec = 1.0 / c.cth;
   const double tth = c.sth * sec;
   const double J2[9] = {1.0, c.sphi * tth, c.cphi * tth,  //
                         0.0, c.cphi,       -c.sphi,       //
                         0.0, c.sphi * sec, c.cphi * sec};
-  Product3(J2, nu + 3, out + 3);
-  // C(nu) nu = [w x a; v x a + w x b], [a; b] = M nu (CoriolisForce, Fossen 2021 Thm 3.2).
-  double ab[6], f[6], va[3], wb[3];
-  Product6(M_.data(), nu, ab);
-  Cross3(nu + 3, ab, f);
-  Cross3(nu, ab, va);
-  Cross3(nu + 3, ab + 3, wb);
-  for (int i = 0; i < 3; ++i) f[3 + i] = va[i] + wb[i];
-  // g(eta) as Restoring (Fossen 2021, eq. 4.6).
-  const double n = net_weight_;
-  const Vector3& m = restoring_moment_;
-  const double g[6] = {n * c.sth,
-                       -n * c.cth * c.sphi,
-                       -n * c.cth * c.cphi,
-                       -m.y() * c.cth * c.cphi + m.z() * c.cth * c.sphi,
-                       m.z() * c.sth + m.x() * c.cth * c.cphi,
-                       -m.x() * c.cth * c.sphi - m.y() * c.sth};
-  // nu_dot = M⁻¹ (tau - C(nu) nu - D(nu) nu - g) (paper eq. 7), D as Damping.
-  double r[6];
-  for (int i = 0; i < 6; ++i) {
-    const double d = -(params_.linear_damping(i) * nu[i] +
-                       params_.quadratic_damping(i) * nu[i] * std::abs(nu[i]));
-    r[i] = ((tau(i) - f[i]) - d) - g[i];
-  }
-  Product6(M_inv_.data(), r, out + 6);
+  plain::Product3(J2, nu + 3, out + 3);
+  // nu_dot = M⁻¹ (tau - C(nu) nu - D(nu) nu - g) (paper eq. 7).
+  double C[6], D[6], g[6], r[6];
+  PlainForces(nu, c, C, D, g);
+  for (int i = 0; i < 6; ++i) r[i] = ((tau(i) - C[i]) - D[i]) - g[i];
+  plain::Product6(M_inv_.data(), r, out + 6);
   return dx;
 }
 

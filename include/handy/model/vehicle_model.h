@@ -6,10 +6,12 @@
 // simulations and threads. Every evaluation function is noexcept and allocation-free.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "handy/actuation/thrusters.h"
+#include "handy/common/plain_products.h"
 #include "handy/common/types.h"
 #include "handy/kinematics/kinematics.h"
 
@@ -108,6 +110,31 @@ class VehicleModel {
     g(4) = m.z() * c.sth + m.x() * c.cth * c.cphi;
     g(5) = -m.x() * c.cth * c.sphi - m.y() * c.sth;
     return g;
+  }
+  /// C(nu) nu, D(nu) nu and g(eta) into C, D, g on plain doubles, the bits of Coriolis,
+  /// Damping and Restoring (include/handy/common/plain_products.h says why); with the Munk
+  /// moment on only (C = CoriolisForce(M, nu)): check params().munk_moment first.
+  HANDY_STEP_INLINE void PlainForces(const double* nu, const EulerTrig& c, double* C, double* D,
+                                     double* g) const noexcept {
+    // C(nu) nu = [w x a; v x a + w x b], [a; b] = M nu (CoriolisForce, Fossen 2021 Thm 3.2).
+    double ab[6], va[3], wb[3];
+    plain::Product6(M_.data(), nu, ab);
+    plain::Cross3(nu + 3, ab, C);
+    plain::Cross3(nu, ab, va);
+    plain::Cross3(nu + 3, ab + 3, wb);
+    for (int i = 0; i < 3; ++i) C[3 + i] = va[i] + wb[i];
+    for (int i = 0; i < 6; ++i) {  // as Damping
+      D[i] = -(params_.linear_damping(i) * nu[i] +
+               params_.quadratic_damping(i) * nu[i] * std::abs(nu[i]));
+    }
+    const double n = net_weight_;  // as Restoring (Fossen 2021, eq. 4.6)
+    const Vector3& m = restoring_moment_;
+    g[0] = n * c.sth;
+    g[1] = -n * c.cth * c.sphi;
+    g[2] = -n * c.cth * c.cphi;
+    g[3] = -m.y() * c.cth * c.cphi + m.z() * c.cth * c.sphi;
+    g[4] = m.z() * c.sth + m.x() * c.cth * c.cphi;
+    g[5] = -m.x() * c.cth * c.sphi - m.y() * c.sth;
   }
   Vector6 Restoring(const Vector6& eta) const noexcept {
     return Restoring(EulerTrig(eta.tail<3>()));
