@@ -76,16 +76,6 @@ FAULTS = [
     Fault("g(eta): restoring moment from r_B dropped", "src/model/vehicle_model.cc",
           "restoring_moment_ = params_.weight * params_.r_G - params_.buoyancy * params_.r_B;",
           "restoring_moment_ = params_.weight * params_.r_G;"),
-    # the state derivative's plain-double path (StateDerivative, PlainForces): the step's own
-    Fault("plain eq. (1): one sign of J1", "src/model/vehicle_model.cc",
-          "-c.spsi * c.cphi + c.cpsi * c.sth * c.sphi,",
-          "c.spsi * c.cphi + c.cpsi * c.sth * c.sphi,"),
-    Fault("plain C(nu) nu: v x a dropped", "include/handy/model/vehicle_model.h",
-          "for (int i = 0; i < 3; ++i) C[3 + i] = va[i] + wb[i];",
-          "for (int i = 0; i < 3; ++i) C[3 + i] = 0.0 * va[i] + wb[i];"),
-    Fault("plain D(nu) nu: quadratic term without |nu|", "include/handy/model/vehicle_model.h",
-          "params_.quadratic_damping(i) * nu[i] * std::abs(nu[i]));",
-          "params_.quadratic_damping(i) * nu[i] * nu[i]);"),
     Fault("stability: Munk coefficient at the wrong speed", "src/model/stability.cc",
           "s.munk_coefficient = s.at_rest - Stiffness(model, axis, 1.0);",
           "s.munk_coefficient = s.at_rest - Stiffness(model, axis, 0.5);"),
@@ -244,6 +234,16 @@ FAULTS = [
     Fault("reconfiguration: the offset's clamp not flagged as saturation",
           "src/control/reconfiguring_controller.cc",
           "saturated = saturated || clamped != u;", "saturated = saturated || false;"),
+    # the state derivative's plain-double path (StateDerivative, PlainForces): the step's own
+    Fault("plain eq. (1): one sign of J1", "src/model/vehicle_model.cc",
+          "-c.spsi * c.cphi + c.cpsi * c.sth * c.sphi,",
+          "c.spsi * c.cphi + c.cpsi * c.sth * c.sphi,"),
+    Fault("plain C(nu) nu: v x a dropped", "include/handy/model/vehicle_model.h",
+          "for (int i = 0; i < 3; ++i) C[3 + i] = va[i] + wb[i];",
+          "for (int i = 0; i < 3; ++i) C[3 + i] = 0.0 * va[i] + wb[i];"),
+    Fault("plain D(nu) nu: quadratic term without |nu|", "include/handy/model/vehicle_model.h",
+          "params_.quadratic_damping(i) * nu[i] * std::abs(nu[i]));",
+          "params_.quadratic_damping(i) * nu[i] * nu[i]);"),
 ]
 
 
