@@ -499,6 +499,11 @@ TEST(VehicleModel, StateDerivativeIsTheEigenExpressionsBitForBit) {
   // StateDerivative's plain-double path (no current, Munk moment on) must give exactly the bits
   // of eq. (1) and (7) written with Eigen: EtaDot, M⁻¹ (tau - C(nu) nu - D(nu) nu - g). A sum
   // taken in another order differs in the last bit for a few percent of the states.
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+  // With fused multiply-adds (-march=native, or aarch64, where GCC contracts a * b + c) the
+  // compiler fuses Eigen's products and the plain loops differently: equal to rounding only.
+  GTEST_SKIP() << "a build with FMA contraction: the two paths round differently";
+#endif
   VehicleParams coupled = RsmParams();
   coupled.added_mass_off_diagonal = SwayYawCoupling(-0.8, 0.5);
   coupled.r_G = Vector3(0.01, -0.02, 0.03);  // a full M: every product term counts

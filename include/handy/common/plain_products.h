@@ -2,7 +2,9 @@
 // products take it, so that code written with them gives Eigen's bits. Why: built with Eigen,
 // the step's 3x3 and 6-vector temporaries were written entry by entry and read back as packets
 // through memory, which stalls; on plain doubles they stay in registers (VehicleModel::
-// StateDerivative 30 % faster, the same bits; tests/model/vehicle_model_test.cc checks it).
+// StateDerivative 30 % faster in a microbenchmark, a sweep 11 % faster, the same bits;
+// tests/model/vehicle_model_test.cc checks it). The same bits hold where no multiply-add is
+// fused (x86-64 without -march, the project's builds); with FMA both round otherwise.
 #pragma once
 
 #include "handy/common/types.h"
